@@ -1,0 +1,11 @@
+# magellan: the headless onboard program.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(magellan ${app_sources})
+target_link_libraries(magellan PRIVATE magellan_controller magellan_sim CLI11::CLI11)
+if(TARGET magellan_storage)
+  target_link_libraries(magellan PRIVATE magellan_storage)
+endif()
+if(TARGET magellan_replay)
+  target_link_libraries(magellan PRIVATE magellan_replay)
+endif()
+target_compile_definitions(magellan PRIVATE MAGELLAN_VERSION="${PROJECT_VERSION}")

@@ -1,0 +1,10 @@
+// Subcommands of the `magellan` program; each file registers one on the CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace magellan::app {
+
+void add_sim_command(CLI::App& app);
+
+}  // namespace magellan::app

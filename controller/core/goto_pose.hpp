@@ -1,0 +1,53 @@
+// The skeleton motion behaviour: drive a synchro-drive base to a pose in a straight line,
+// turning in place when the heading error is large, slowing near the goal, backing off after
+// a bump. Reactive behaviours with arbitration replace it for navigation (paper 2.5).
+#pragma once
+
+#include <cstdint>
+
+#include "controller/core/odometry.hpp"
+#include "controller/core/options.hpp"
+#include "hal/frames.hpp"
+#include "hal/robot_config.hpp"
+
+namespace magellan::controller::core {
+
+enum class MotionMode : std::uint8_t { kIdle, kDriving, kFinalTurn, kBackingOff };
+
+enum class MotionOutcome : std::uint8_t { kNone, kReached, kTimedOut, kBumped, kBlocked };
+
+struct Velocities {
+  double translation_mps = 0.0;
+  double steering_radps = 0.0;
+  double turret_radps = 0.0;
+};
+
+class GoToPose {
+ public:
+  GoToPose(const MotionOptions& options, const hal::BaseConfig& base);
+
+  void start(const hal::Pose2& goal, bool use_heading, std::uint64_t now_us);
+  void stop();
+  // One period: velocities to command and what happened (kBumped is reported once per bump;
+  // kBlocked when the bump budget is spent).
+  Velocities step(const OdometryState& odo, std::uint32_t bumpers, MotionOutcome* outcome);
+
+  MotionMode mode() const { return mode_; }
+  const hal::Pose2& goal() const { return goal_; }
+  int bumps() const { return bumps_; }
+
+ private:
+  double limit(double v, double max) const;
+  double turret_follow(const OdometryState& odo) const;
+
+  MotionOptions opt_;
+  hal::BaseConfig base_;
+  MotionMode mode_ = MotionMode::kIdle;
+  hal::Pose2 goal_;
+  bool use_heading_ = false;
+  std::uint64_t started_us_ = 0;
+  int bumps_ = 0;
+  hal::Vec2 backoff_from_;
+};
+
+}  // namespace magellan::controller::core

@@ -1,0 +1,30 @@
+#include "controller/core/odometry.hpp"
+
+#include <cmath>
+
+namespace magellan::controller::core {
+
+void Odometry::update(const hal::SensorFrame& f) {
+  const hal::Pose2 p{f.encoder_x_m, f.encoder_y_m, hal::wrap_angle(f.encoder_steering_rad)};
+  const double turret = hal::wrap_angle(f.encoder_turret_rad);
+  if (started_ && !definition_pending_) {
+    const double step = std::hypot(p.x - state_.pose.x, p.y - state_.pose.y);
+    state_.distance_m += step;
+    const double dt = static_cast<double>(f.timestamp_us - state_.timestamp_us) * 1e-6;
+    state_.speed_mps = dt > 0 ? step / dt : 0.0;
+  }
+  definition_pending_ = false;
+  started_ = true;
+  state_.pose = p;
+  state_.turret_rad = turret;
+  state_.timestamp_us = f.timestamp_us;
+}
+
+void Odometry::expect_definition(const hal::Pose2& pose, double turret_rad) {
+  definition_pending_ = true;
+  // Until the frame arrives, act on the pose we asked for.
+  state_.pose = pose;
+  state_.turret_rad = hal::wrap_angle(turret_rad);
+}
+
+}  // namespace magellan::controller::core
