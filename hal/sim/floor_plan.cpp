@@ -1,6 +1,7 @@
 #include "hal/sim/floor_plan.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>

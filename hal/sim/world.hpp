@@ -41,6 +41,7 @@ struct Room {
   std::string name;
   std::vector<Vec2> outline;
   Pose2 frame;
+  std::string description;  // free text for people reading reports
   bool contains(Vec2 p) const;  // point in outline polygon
 };
 
@@ -48,6 +49,7 @@ struct Place {
   std::string name;
   std::string room;  // name of the room the place belongs to
   Pose2 pose;        // world frame; the place grid is centred here
+  std::string description;  // free text for people reading reports
 };
 
 // A link of the place network; bidirectional links stand for both directed pairs.
