@@ -20,3 +20,9 @@ if(replay_sources)
   add_library(magellan_replay STATIC ${replay_sources})
   target_link_libraries(magellan_replay PUBLIC magellan_hal)
 endif()
+
+# GCC 12 reports a false -Wrestrict inside libstdc++ for std::string concatenation at -O3
+# (GCC bug 105329); the messages built in these files trip it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/hal/toml_reader.cpp PROPERTIES COMPILE_OPTIONS -Wno-restrict)
+endif()

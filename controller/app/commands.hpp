@@ -6,5 +6,7 @@
 namespace magellan::app {
 
 void add_sim_command(CLI::App& app);
+void add_db_command(CLI::App& app);
+void add_map_command(CLI::App& app);
 
 }  // namespace magellan::app

@@ -1,5 +1,7 @@
 #include "controller/core/controller.hpp"
 
+#include <cmath>
+
 #include "hal/rng.hpp"
 
 namespace magellan::controller::core {
@@ -9,6 +11,9 @@ const ControllerOptions& validated(const ControllerOptions& o) {
   o.validate();
   return o;
 }
+bool finite(const hal::Pose2& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+}
 }  // namespace
 
 Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& options)
@@ -16,48 +21,217 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       opt_(validated(options)),
       inbox_(static_cast<std::size_t>(options.inbox_capacity)),
       outbox_(static_cast<std::size_t>(options.outbox_capacity)),
-      motion_(options.motion, robot.base) {}
+      motion_(options.motion, robot.base),
+      sweep_(options.sweep, robot.base),
+      fuser_(options.fusion, robot),
+      map_(options.max_rooms, options.max_places, options.max_links, options.grid,
+           match::GlobalSearch::required_block(options.recognition.global.window_cells)),
+      scratch_grid_(options.grid),
+      recognizer_(options.recognition, options.max_places, options.grid.width, options.grid.height) {}
 
 bool Controller::submit(const Command& command) { return inbox_.push(command); }
 
 bool Controller::poll(Event& out) { return outbox_.pop(out); }
 
-void Controller::emit(EventType type, std::uint32_t command_id, const hal::Pose2& pose,
-                      double value) {
+Event Controller::event(EventType type, std::uint32_t command_id) const {
   Event e;
   e.type = type;
   e.timestamp_us = snap_.timestamp_us;
   e.command_id = command_id;
-  e.pose = pose;
-  e.value = value;
+  e.pose = odometry_.state().pose;
+  e.room = snap_.active_room;
+  return e;
+}
+
+void Controller::emit(const Event& e) {
   if (!outbox_.push(e)) ++snap_.events_dropped;
 }
 
+void Controller::reject(const Command& c, const char* why) {
+  ++snap_.commands_rejected;
+  Event e = event(EventType::kCommandRejected, c.id);
+  e.name = Name(why);
+  emit(e);
+}
+
+void Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out) {
+  // The encoder frame is the pose estimate: redefine the encoders (paper 2.4). The turret
+  // keeps its angle relative to the base.
+  const OdometryState& o = odometry_.state();
+  const double turret = pose.theta + hal::wrap_angle(o.turret_rad - o.pose.theta);
+  out.define_position = true;
+  out.define_x_m = pose.x;
+  out.define_y_m = pose.y;
+  out.define_angle = true;
+  out.define_steering_rad = hal::wrap_angle_positive(pose.theta);
+  out.define_turret_rad = hal::wrap_angle_positive(turret);
+  odometry_.expect_definition(pose, turret);
+  Event e = event(EventType::kPoseDefined, id);
+  e.pose = pose;
+  emit(e);
+}
+
 void Controller::handle(const Command& c, hal::CommandFrame& out) {
+  const bool busy = snap_.activity != Activity::kIdle;
+  const char* why = nullptr;
   switch (c.type) {
     case CommandType::kGoToPose:
+      if (busy) return reject(c, "busy with a sweep or recognition");
+      if (!finite(c.pose)) return reject(c, "goal pose is not finite");
       goal_command_id_ = c.id;
       motion_.start(c.pose, c.use_heading, snap_.timestamp_us);
       break;
     case CommandType::kStop:
       motion_.stop();
+      sweep_.cancel();
+      snap_.activity = Activity::kIdle;
       break;
     case CommandType::kSetPose: {
-      // The encoder frame is the pose estimate: redefine the encoders (paper 2.4). The turret
-      // keeps its angle relative to the base.
-      const OdometryState& o = odometry_.state();
-      const double turret = c.pose.theta + hal::wrap_angle(o.turret_rad - o.pose.theta);
-      out.define_position = true;
-      out.define_x_m = c.pose.x;
-      out.define_y_m = c.pose.y;
-      out.define_angle = true;
-      out.define_steering_rad = hal::wrap_angle_positive(c.pose.theta);
-      out.define_turret_rad = hal::wrap_angle_positive(turret);
-      odometry_.expect_definition(c.pose, turret);
-      emit(EventType::kPoseDefined, c.id, c.pose);
+      if (!finite(c.pose)) return reject(c, "pose is not finite");
+      if (!c.name.empty()) {
+        const int room = map_.add_room(c.name.view(), &why);
+        if (room < 0) return reject(c, why);
+        snap_.active_room = room;
+      }
+      define_pose(c.pose, c.id, out);
       break;
     }
+    case CommandType::kSetRoom: {
+      const int room = map_.find_room(c.name.view());
+      if (room < 0) return reject(c, "unknown room");
+      if (snap_.active_room >= 0 && room != snap_.active_room) {
+        const auto t = map_.room_transform(snap_.active_room, room);
+        if (!t) return reject(c, "no transform between the rooms");
+        define_pose(*t * odometry_.state().pose, c.id, out);
+      }
+      snap_.active_room = room;
+      Event e = event(EventType::kRoomChanged, c.id);
+      emit(e);
+      break;
+    }
+    case CommandType::kAddRoomViewpoint: {
+      if (busy || motion_.mode() != MotionMode::kIdle) return reject(c, "busy");
+      const int room = map_.add_room(c.name.view(), &why);
+      if (room < 0) return reject(c, why);
+      start_sweep(SweepPurpose::kRoomViewpoint, room, c);
+      break;
+    }
+    case CommandType::kTeachPlace: {
+      if (busy || motion_.mode() != MotionMode::kIdle) return reject(c, "busy");
+      if (c.name.empty()) return reject(c, "place name missing");
+      if (map_.find_place(c.name.view()) >= 0) return reject(c, "a place of that name exists");
+      if (map_.find_room(c.room.view()) < 0) return reject(c, "unknown room");
+      if (map_.place_count() >= opt_.max_places) return reject(c, "place capacity (max_places) reached");
+      start_sweep(SweepPurpose::kPlace, -1, c);
+      break;
+    }
+    case CommandType::kRecognize:
+      if (busy || motion_.mode() != MotionMode::kIdle) return reject(c, "busy");
+      start_sweep(SweepPurpose::kRecognition, -1, c);
+      break;
   }
+}
+
+void Controller::start_sweep(SweepPurpose purpose, int target, const Command& c) {
+  sweep_purpose_ = purpose;
+  sweep_target_ = target;
+  sweep_command_ = c;
+  sweep_frame_ = odometry_.state().pose;  // place and recognition grids are centred here
+  if (purpose != SweepPurpose::kRoomViewpoint) scratch_grid_.clear();
+  sweep_.start(odometry_.state());
+  snap_.activity = Activity::kSweeping;
+  snap_.sweep_sets_taken = 0;
+  snap_.sweep_ticks = 0;
+}
+
+void Controller::step_sweep(const hal::SensorFrame& frame, Velocities* v) {
+  const OdometryState& o = odometry_.state();
+  const SweepAction a = sweep_.step(o, v);
+  snap_.sweep_sets_taken = sweep_.sets_taken();
+  snap_.sweep_ticks = sweep_.ticks();
+  if (a == SweepAction::kFuseSonar || a == SweepAction::kFuseLaser) {
+    grid::TurretPose tp;
+    grid::EvidenceGrid* target = &scratch_grid_;
+    if (sweep_purpose_ == SweepPurpose::kRoomViewpoint) {
+      // Room grids are centred on the room frame, which is the pose estimate's frame.
+      tp = {o.pose.x, o.pose.y, o.turret_rad};
+      target = &map_.room(sweep_target_).grid;
+    } else {
+      const hal::Vec2 p = sweep_frame_.inverse().apply(o.pose.translation());
+      tp = {p.x, p.y, hal::wrap_angle(o.turret_rad - sweep_frame_.theta)};
+    }
+    // Paper 3.1: sonar (with IR) sets and laser sets are taken at their own turret steps.
+    hal::SensorFrame f = frame;
+    if (a == SweepAction::kFuseSonar) {
+      f.laser_count = 0;
+    } else {
+      f.sonar_fresh = 0;
+      f.ir_fresh = 0;
+    }
+    fuser_.fuse(*target, tp, f);
+  } else if (a == SweepAction::kDone) {
+    finish_sweep();
+  } else if (a == SweepAction::kFailed) {
+    snap_.activity = Activity::kIdle;
+    emit(event(EventType::kSweepFailed, sweep_command_.id));
+  }
+}
+
+void Controller::finish_sweep() {
+  snap_.activity = Activity::kIdle;
+  const char* why = nullptr;
+  switch (sweep_purpose_) {
+    case SweepPurpose::kRoomViewpoint: {
+      ++map_.room(sweep_target_).viewpoints;
+      Event e = event(EventType::kViewpointAdded, sweep_command_.id);
+      e.room = sweep_target_;
+      emit(e);
+      break;
+    }
+    case SweepPurpose::kPlace: {
+      const int room = map_.find_room(sweep_command_.room.view());
+      const int place = map_.add_place(sweep_command_.name.view(), room, sweep_frame_, &why);
+      if (place < 0) return reject(sweep_command_, why);
+      map_.place(place).grid.copy_from(scratch_grid_);
+      map_.place_grid_changed(place);
+      Event e = event(EventType::kPlaceTaught, sweep_command_.id);
+      e.pose = sweep_frame_;
+      e.room = room;
+      e.place = place;
+      e.name = map_.place(place).name;
+      emit(e);
+      break;
+    }
+    case SweepPurpose::kRecognition:
+      recognizer_.start(scratch_grid_, map_, sweep_command_.heading_prior_rad);
+      snap_.activity = Activity::kRecognizing;
+      snap_.job_work = 0;
+      snap_.job_ticks = 0;
+      break;
+  }
+}
+
+void Controller::step_recognition() {
+  ++snap_.job_ticks;
+  snap_.job_work += opt_.job_budget_per_tick;
+  if (recognizer_.step(opt_.job_budget_per_tick) != match::SearchStatus::kDone) return;
+  snap_.activity = Activity::kIdle;
+  const recognition::RecognitionResult& r = recognizer_.result();
+  snap_.last_recognition = r;
+  snap_.job_work = r.evaluations;
+  Event e = event(EventType::kRecognized, sweep_command_.id);
+  e.status = static_cast<int>(r.status);
+  e.place = r.place;
+  e.room = r.room;
+  e.score = r.score;
+  e.margin = r.margin;
+  e.value = r.agreement;
+  // The pose the robot has now: its base has not moved since the sweep began.
+  e.pose = r.pose_in_room * (sweep_frame_.inverse() * odometry_.state().pose);
+  if (r.place >= 0) e.name = map_.place(r.place).name;
+  emit(e);
+  pending_apply_ = sweep_command_.apply && r.status == recognition::RecognitionStatus::kRecognized;
+  applied_pose_ = e.pose;
 }
 
 hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
@@ -70,26 +244,40 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   Command c;
   while (inbox_.pop(c)) handle(c, out);
 
-  MotionOutcome outcome = MotionOutcome::kNone;
-  const Velocities v = motion_.step(odometry_.state(), frame.bumpers, &outcome);
+  Velocities v;
+  if (snap_.activity == Activity::kSweeping) {
+    step_sweep(frame, &v);
+  } else if (snap_.activity == Activity::kRecognizing) {
+    step_recognition();
+    if (pending_apply_) {
+      pending_apply_ = false;
+      snap_.active_room = snap_.last_recognition.room;
+      define_pose(applied_pose_, sweep_command_.id, out);
+    }
+  } else {
+    MotionOutcome outcome = MotionOutcome::kNone;
+    v = motion_.step(odometry_.state(), frame.bumpers, &outcome);
+    switch (outcome) {
+      case MotionOutcome::kNone: break;
+      case MotionOutcome::kReached:
+        emit(event(EventType::kGoalReached, goal_command_id_));
+        break;
+      case MotionOutcome::kTimedOut:
+      case MotionOutcome::kBlocked: {
+        Event e = event(EventType::kGoalFailed, goal_command_id_);
+        e.value = outcome == MotionOutcome::kBlocked ? 1.0 : 0.0;
+        emit(e);
+        break;
+      }
+      case MotionOutcome::kBumped:
+        ++snap_.bumps;
+        emit(event(EventType::kBumped, goal_command_id_));
+        break;
+    }
+  }
   out.translation_mps = v.translation_mps;
   out.steering_radps = v.steering_radps;
   out.turret_radps = v.turret_radps;
-  switch (outcome) {
-    case MotionOutcome::kNone: break;
-    case MotionOutcome::kReached:
-      emit(EventType::kGoalReached, goal_command_id_, odometry_.state().pose);
-      break;
-    case MotionOutcome::kTimedOut:
-    case MotionOutcome::kBlocked:
-      emit(EventType::kGoalFailed, goal_command_id_, odometry_.state().pose,
-           outcome == MotionOutcome::kBlocked ? 1.0 : 0.0);
-      break;
-    case MotionOutcome::kBumped:
-      ++snap_.bumps;
-      emit(EventType::kBumped, goal_command_id_, odometry_.state().pose);
-      break;
-  }
 
   snap_.odometry = odometry_.state();
   snap_.motion = motion_.mode();
@@ -106,6 +294,8 @@ std::uint64_t Controller::state_hash() const {
   h.add(o.turret_rad);
   h.add(o.distance_m);
   h.add(snap_.ticks);
+  h.add(snap_.active_room);
+  h.add(static_cast<int>(snap_.activity));
   h.add(static_cast<int>(snap_.motion));
   h.add(snap_.goal.x);
   h.add(snap_.goal.y);
@@ -113,6 +303,8 @@ std::uint64_t Controller::state_hash() const {
   h.add(motion_.bumps());
   h.add(inbox_.size());
   h.add(outbox_.size());
+  h.add(map_.state_hash());
+  h.add(scratch_grid_.state_hash());
   return h.value();
 }
 

@@ -6,11 +6,26 @@
 #include <cstdint>
 
 #include "controller/core/odometry.hpp"
-#include "controller/core/options.hpp"
 #include "hal/frames.hpp"
 #include "hal/robot_config.hpp"
 
 namespace magellan::controller::core {
+
+struct MotionOptions {
+  double cruise_speed_mps = 0.40;       // translation speed on open floor
+  double creep_speed_mps = 0.05;        // slowest approach speed near a goal
+  double slow_down_distance_m = 0.60;   // start slowing this far from the goal
+  double arrive_tolerance_m = 0.05;     // goal reached inside this distance
+  double heading_tolerance_rad = 0.02;  // final heading reached inside this error
+  double turn_in_place_rad = 0.50;      // steering error above which the robot stops to turn
+  double steering_gain = 2.5;           // steering rate per rad of heading error (1/s)
+  double turret_gain = 3.0;             // turret rate per rad of turret-to-steering error (1/s)
+  double goal_timeout_s = 180.0;        // a goal not reached in this time fails
+  double backoff_distance_m = 0.20;     // how far to back away after a bump
+  double backoff_speed_mps = 0.10;      // backing speed
+  int max_bumps_per_goal = 6;           // a goal fails after this many bumps
+};
+
 
 enum class MotionMode : std::uint8_t { kIdle, kDriving, kFinalTurn, kBackingOff };
 

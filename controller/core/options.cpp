@@ -19,11 +19,12 @@ void ControllerOptions::validate() const {
   check("max_rooms", max_rooms, 1, 64);
   check("max_places", max_places, 1, 4096);
   check("max_links", max_links, 1, 65536);
-  check("grid_cells", grid_cells, 16, 1024);
-  if (grid_cells % 64 != 0)
-    throw std::invalid_argument("controller option grid_cells = " + std::to_string(grid_cells) +
-                                " must be a multiple of 64 (bit-plane rows)");
-  check("grid_resolution_m", grid_resolution_m, 0.01, 1.0);
+  if (const char* e = grid::validate(grid)) throw std::invalid_argument(std::string("controller option grid: ") + e);
+  if (grid.width % 2 != 0 || grid.height % 2 != 0)
+    throw std::invalid_argument("controller option grid: width and height must be even");
+  sweep.validate();
+  recognition.validate();
+  check("job_budget_per_tick", job_budget_per_tick, std::int64_t{1}, std::int64_t{1} << 40);
   check("short_term_grids", short_term_grids, 1, 16);
   check("inbox_capacity", inbox_capacity, 1, 4096);
   check("outbox_capacity", outbox_capacity, 1, 65536);

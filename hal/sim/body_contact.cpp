@@ -6,7 +6,7 @@
 namespace magellan::sim {
 
 namespace {
-constexpr double kTouch = 1e-6;     // m: closer than this counts as touching
+constexpr double kTouch = 1e-5;     // m: closer than this counts as touching (> kBackoff)
 constexpr double kBackoff = 1e-6;   // m: a cut move stops this far short of the contact
 constexpr double kArcEdge = hal::deg_to_rad(0.25);
 
@@ -19,8 +19,8 @@ Vec2 closest_point(Vec2 p, const Segment& s) {
 }
 }  // namespace
 
-double free_fraction(const Scene& scene, Vec2 centre, Vec2 move, double radius) {
-  const double len = move.norm();
+double free_fraction(const Scene& scene, Vec2 centre, Vec2 move, double radius, Vec2 push) {
+  const double len = length(move);
   if (len <= 0.0) return 1.0;
   const Vec2 d = move * (1.0 / len);
   double best = len;
@@ -35,14 +35,15 @@ double free_fraction(const Scene& scene, Vec2 centre, Vec2 move, double radius) 
       if (blocked) return;
       const Segment& s = scene.index->segment(i);
       const Vec2 gap = centre - closest_point(centre, s);
-      if (gap.norm() < radius + kTouch) {
-        if (hal::dot(d, gap) < 0.0) blocked = true;  // pushing into it
-        return;                                      // moving away or along: no limit
+      if (length(gap) < radius + kTouch) {
+        // Pushing into it stalls; moving away or along is free.
+        if (hal::dot(d, gap) < 0.0 || hal::dot(push, gap) < 0.0) blocked = true;
+        return;
       }
       // The swept circle meets the segment when the centre reaches the segment offset by
       // the radius towards the centre, or a circle of the radius round an endpoint.
       const Vec2 e = s.b - s.a;
-      const double el = e.norm();
+      const double el = length(e);
       if (el > 0.0) {
         Vec2 n{-e.y / el, e.x / el};
         if (hal::dot(n, centre - s.a) < 0.0) n = -n;
@@ -57,8 +58,8 @@ double free_fraction(const Scene& scene, Vec2 centre, Vec2 move, double radius) 
     if (blocked) break;
     const double r = radius + p.radius_m;
     const Vec2 gap = centre - p.position;
-    if (gap.norm() < r + kTouch) {
-      if (hal::dot(d, gap) < 0.0) blocked = true;
+    if (length(gap) < r + kTouch) {
+      if (hal::dot(d, gap) < 0.0 || hal::dot(push, gap) < 0.0) blocked = true;
       continue;
     }
     if (auto h = hal::intersect_ray_circle(centre, d, p.position, r, best, 0.0)) best = h->distance;
@@ -85,11 +86,11 @@ std::uint32_t bumper_bits(const Scene& scene, Vec2 centre, double radius, double
     const Vec2 lo{centre.x - reach, centre.y - reach}, hi{centre.x + reach, centre.y + reach};
     scene.index->for_each_in_box(lo, hi, [&](int i) {
       const Vec2 q = closest_point(centre, scene.index->segment(i));
-      if ((q - centre).norm() <= reach) press(q - centre);
+      if (length(q - centre) <= reach) press(q - centre);
     });
   }
   for (const PersonState& p : scene.people)
-    if ((p.position - centre).norm() - p.radius_m <= reach) press(p.position - centre);
+    if (length(p.position - centre) - p.radius_m <= reach) press(p.position - centre);
   return bits;
 }
 

@@ -28,7 +28,11 @@ bool segment_touches_cell(const hal::Segment& s, hal::Vec2 c, double h) {
 RayIndex::RayIndex(const std::vector<hal::Segment>& segments, Options options)
     : segments_(segments) {
   edges_.reserve(segments_.size());
-  for (const auto& s : segments_) edges_.push_back({s.a.x, s.a.y, s.b.x - s.a.x, s.b.y - s.a.y});
+  for (const auto& s : segments_) {
+    edges_.push_back({s.a.x, s.a.y, s.b.x - s.a.x, s.b.y - s.a.y});
+    const double len = s.length();
+    normals_.push_back(len > 0.0 ? hal::Vec2{-(s.b.y - s.a.y) / len, (s.b.x - s.a.x) / len} : hal::Vec2{1.0, 0.0});
+  }
   mark_.assign(segments_.size(), 0);
   if (segments_.empty()) return;
 
@@ -166,9 +170,7 @@ bool RayIndex::cast(hal::Vec2 o, hal::Vec2 d, double max_t, hal::RayHit* hit, do
   counters_.tests += tests;
   counters_.cells += cells;
   if (found == std::numeric_limits<std::uint32_t>::max()) return false;
-  const Edge& g = edges[found];
-  const double len = std::hypot(g.ex, g.ey);
-  hal::Vec2 n{-g.ey / len, g.ex / len};
+  hal::Vec2 n = normals_[found];
   if (hal::dot(n, d) > 0.0) n = -n;
   hit->distance = best;
   hit->normal = n;

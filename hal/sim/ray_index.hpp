@@ -27,7 +27,8 @@ class RayIndex {
     std::uint64_t tests = 0;     // ray/segment intersection tests
   };
 
-  explicit RayIndex(const std::vector<hal::Segment>& segments, Options options = {});
+  RayIndex(const std::vector<hal::Segment>& segments, Options options);
+  explicit RayIndex(const std::vector<hal::Segment>& segments) : RayIndex(segments, Options()) {}
   RayIndex(const RayIndex&) = delete;
   RayIndex& operator=(const RayIndex&) = delete;
 
@@ -58,6 +59,7 @@ class RayIndex {
 
   std::vector<hal::Segment> segments_;
   std::vector<Edge> edges_;
+  std::vector<hal::Vec2> normals_;  // unit normals (either side), for the hit that is kept
   double x0_ = 0.0, y0_ = 0.0;  // grid origin (lower-left corner), m
   double cell_ = 0.5;
   double inv_cell_ = 2.0;

@@ -2,12 +2,21 @@
 // closed doors) through the spatial index, and the people, few and moving, tested directly.
 #pragma once
 
+#include <cmath>
 #include <span>
 
 #include "hal/sim/person_walker.hpp"
 #include "hal/sim/ray_index.hpp"
 
 namespace magellan::sim {
+
+// a rotated by the rotation whose unit vector is r (complex multiplication): turns a
+// sensor's fixed bearings by the turret heading without a sine or cosine per ray.
+inline Vec2 rotate(Vec2 a, Vec2 r) { return {a.x * r.x - a.y * r.y, a.x * r.y + a.y * r.x}; }
+
+// |v| by a plain square root (std::hypot, behind Vec2::norm, guards against overflow that
+// cannot happen at room scale and costs several times more in the inner loops).
+inline double length(Vec2 v) { return std::sqrt(hal::dot(v, v)); }
 
 struct Scene {
   const RayIndex* index = nullptr;

@@ -2,6 +2,23 @@
 // collisions and bumpers, odometry error, sonar cones with specular reflection, IR, laser,
 // walking people, doors and furniture layouts. Seeded and deterministic. Ground truth is for
 // hosts, reports and tests, never for the controller.
+//
+// One period (advance): encoder definitions from the last command take effect; then in
+// physics_substeps equal substeps people walk (a person who would walk into the robot waits)
+// and the robot moves: commanded velocities (quantised through the native 0.1 in / 0.1 deg
+// layer, clamped to the limits) are approached under the acceleration limits, translation
+// goes along the steering heading, the turret turns at its own rate; the encoders integrate
+// this ideal motion, the truth the same motion with the odometry error of SimConfig. A move
+// that would overlap a wall, furniture, a closed door or a person stops at the contact,
+// translation drops to 0 and the encoders do not count the blocked part (the wheels stall).
+// Then the readings are taken at the true pose, as native readings converted for the HAL.
+//
+// The encoders start at zero (x, y, steering, turret), as on a robot just switched on: the
+// encoder frame is the start pose, so the controller learns nothing of the world frame.
+//
+// Bumpers: base.bumper_segments equal arcs; bit 0 is the arc centred on the steering
+// heading, bits count counter-clockwise (seen from above). A bit is set when anything is
+// within 2 mm of that arc at the end of the period.
 #pragma once
 
 #include <cstdint>
@@ -9,14 +26,20 @@
 #include <string_view>
 #include <vector>
 
+#include "hal/nomad200_units.hpp"
 #include "hal/rng.hpp"
 #include "hal/robot_backend.hpp"
+#include "hal/sim/person_walker.hpp"
 #include "hal/sim/sim_config.hpp"
 #include "hal/sim/world.hpp"
 
 namespace magellan::sim {
 
 class RayIndex;
+class SonarSim;
+class IrSim;
+class LaserSim;
+struct Scene;
 
 // The true state of the robot.
 struct Truth {
@@ -27,16 +50,13 @@ struct Truth {
   double turret_radps = 0.0;
 };
 
-struct PersonState {
-  Vec2 position;
-  double radius_m = 0.0;
-};
-
 struct SimStats {
   std::uint64_t ticks = 0;
   double distance_m = 0.0;             // true distance travelled
   std::uint64_t sonar_readings = 0;
-  std::uint64_t specular_readings = 0; // sonar readings whose echo came over a reflected path
+  // Sonar readings whose echo came over a reflected path, or with no echo because every ray
+  // of the cone was mirrored away (see SonarEcho).
+  std::uint64_t specular_readings = 0;
   std::uint64_t ir_readings = 0;
   std::uint64_t laser_readings = 0;    // laser rays
   std::uint64_t bumper_contacts = 0;   // periods that ended with a bumper pressed
@@ -68,6 +88,8 @@ class Simulator final : public hal::RobotBackend {
   void set_door(std::string_view name, bool closed);  // throws std::invalid_argument if unknown
   void apply_layout(std::string_view name);            // throws std::invalid_argument if unknown
   void set_people_enabled(bool on);
+  // Puts the furniture back as the world was taught (before any apply_layout).
+  void reset_layout();
   void set_sensors(SensorSwitches s) { sensors_ = s; }
 
   // Ground truth.
@@ -81,32 +103,39 @@ class Simulator final : public hal::RobotBackend {
   // Range along a ray from the world's current geometry (walls, furniture, closed doors,
   // people), for tests and tools. Returns max_range when nothing is hit.
   double cast(Vec2 origin, double angle, double max_range) const;
+  // The spatial index of the current static geometry (for tools and profiling).
+  const RayIndex& index() const { return *index_; }
 
  private:
   void rebuild_index();
   void step_people(double dt);
   void step_robot(double dt);
   void sense();
+  Scene scene() const;
 
   World world_;
+  std::vector<Furniture> taught_furniture_;  // the arrangement before any layout
   hal::RobotConfig robot_;
   SimConfig cfg_;
-  hal::Rng rng_;
-  hal::Rng people_rng_;
+  hal::Rng rng_;         // odometry error
+  hal::Rng sensor_rng_;  // sensor noise and faults
   std::unique_ptr<RayIndex> index_;
+  std::unique_ptr<SonarSim> sonar_;
+  std::unique_ptr<IrSim> ir_;
+  std::unique_ptr<LaserSim> laser_;
   Truth truth_;
-  // Encoder state in native units is derived from these (quantised when reported).
+  // Encoder state (ideal motion, encoder frame) in SI; quantised when reported.
   double enc_x_ = 0.0, enc_y_ = 0.0, enc_steer_ = 0.0, enc_turret_ = 0.0;
-  hal::CommandFrame command_;
+  hal::CommandFrame command_;  // quantised through the native layer
+  hal::nomad200::NativeReadings native_;
   hal::SensorFrame frame_;
   std::uint64_t now_us_ = 0;
   std::uint32_t sequence_ = 0;
   std::uint32_t bumpers_ = 0;
   bool people_enabled_ = true;
   SensorSwitches sensors_;
-  struct PersonWalk;
-  std::vector<PersonWalk> walks_;
-  std::vector<PersonState> people_state_;
+  std::vector<PersonWalker> walks_;
+  std::vector<PersonState> people_state_;  // empty while people are switched off
   SimStats stats_;
 };
 

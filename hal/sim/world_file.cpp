@@ -29,7 +29,11 @@ std::string num(double v) {
   std::snprintf(buf, sizeof buf, "%.2f", v);
   return buf;
 }
-std::string at(Vec2 p) { return "(" + num(p.x) + ", " + num(p.y) + ")"; }
+std::string at(Vec2 p) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f)", p.x, p.y);
+  return buf;
+}
 
 class Parser {
  public:

@@ -41,8 +41,8 @@ TEST_CASE("controller options are validated before anything is reserved", "[unit
   o.max_places = 0;
   CHECK_THROWS_WITH(Controller(robot, o), Catch::Contains("max_places"));
   o = ControllerOptions{};
-  o.grid_cells = 100;
-  CHECK_THROWS_WITH(Controller(robot, o), Catch::Contains("multiple of 64"));
+  o.grid.width = 127;
+  CHECK_THROWS_WITH(Controller(robot, o), Catch::Contains("even"));
   o = ControllerOptions{};
   o.motion.creep_speed_mps = 1.0;  // above cruise speed
   CHECK_THROWS_WITH(Controller(robot, o), Catch::Contains("creep_speed_mps"));
@@ -63,6 +63,9 @@ TEST_CASE("the inbox and outbox have fixed capacity", "[unit]") {
   ctl.tick(f);
   CHECK(ctl.submit(stop));  // drained by the tick
 
+  ctl.tick(f);
+  Event drained;
+  while (ctl.poll(drained)) {}
   // Three pose definitions make three events; the third does not fit and is counted.
   for (int i = 0; i < 3; ++i) ctl.submit(set_pose({1.0 * i, 0, 0}));
   ctl.tick(f);
@@ -158,9 +161,20 @@ TEST_CASE("identical inputs give identical controller state", "[integration]") {
   auto run = [](std::uint64_t seed) {
     auto sim = make_sim(seed);
     Controller ctl(sim.config(), ControllerOptions{});
-    ctl.submit(set_pose(sim.world().start));
-    ctl.submit(go_to(sim.world().tour.front(), 1));
+    // A sweep makes the state depend on what the sensors saw, not only on the commands.
+    Command pose = set_pose(sim.world().start);
+    pose.name = sim.world().rooms.front().name;
+    ctl.submit(pose);
+    Command sweep;
+    sweep.type = CommandType::kAddRoomViewpoint;
+    sweep.name = pose.name;
+    ctl.submit(sweep);
+    bool sent = false;
     for (int t = 0; t < 600; ++t) {
+      if (!sent && ctl.snapshot().activity == controller::core::Activity::kIdle && t > 1) {
+        ctl.submit(go_to(sim.world().tour.front(), 1));
+        sent = true;
+      }
       const hal::CommandFrame c = ctl.tick(sim.read());
       sim.write(c);
       sim.advance();
@@ -169,6 +183,7 @@ TEST_CASE("identical inputs give identical controller state", "[integration]") {
     }
     return ctl.state_hash();
   };
-  CHECK(run(21) == run(21));
-  CHECK(run(21) != run(22));
+  const std::uint64_t a = run(21);
+  CHECK(a == run(21));
+  CHECK(a != run(22));
 }

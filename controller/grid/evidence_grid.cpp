@@ -1,0 +1,85 @@
+// Evidence grid storage (paper 2.2.1).
+#include "controller/grid/evidence_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "hal/rng.hpp"
+
+namespace magellan::controller::grid {
+
+int log_odds_from_probability(double p) {
+  p = std::clamp(p, 1e-6, 1.0 - 1e-6);
+  return static_cast<int>(std::lround(std::log(p / (1.0 - p)) * kLogOddsUnitsPerNat));
+}
+
+double probability_from_log_odds(int log_odds) {
+  return 1.0 / (1.0 + std::exp(-static_cast<double>(log_odds) / kLogOddsUnitsPerNat));
+}
+
+const char* validate(const EvidenceGridOptions& o) {
+  constexpr int kMaxSide = 4096;  // keeps cell indices and scores far inside int
+  if (o.width < 2 || o.height < 2 || o.width > kMaxSide || o.height > kMaxSide)
+    return "grid width and height must be in [2, 4096] cells";
+  if (!(o.resolution_m > 0.0) || !std::isfinite(o.resolution_m))
+    return "grid resolution_m must be a positive number";
+  constexpr int lo = std::numeric_limits<std::int16_t>::min();
+  constexpr int hi = std::numeric_limits<std::int16_t>::max();
+  if (o.min_log_odds < lo || o.max_log_odds > hi) return "grid log-odds clamps must fit in int16";
+  if (!(o.min_log_odds < o.prior_log_odds && o.prior_log_odds < o.max_log_odds))
+    return "grid clamps must satisfy min_log_odds < prior_log_odds < max_log_odds";
+  return nullptr;
+}
+
+EvidenceGrid::EvidenceGrid(const EvidenceGridOptions& options) : options_(options) {
+  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  cells_.assign(static_cast<std::size_t>(options_.width) * options_.height,
+                static_cast<std::int16_t>(options_.prior_log_odds));
+}
+
+std::optional<Cell> EvidenceGrid::world_to_cell(hal::Vec2 p) const {
+  const hal::Vec2 c = to_cell_coordinates(p);
+  if (!(c.x >= 0.0 && c.y >= 0.0)) return std::nullopt;  // also rejects NaN
+  if (c.x >= options_.width || c.y >= options_.height) return std::nullopt;
+  return Cell{static_cast<int>(c.x), static_cast<int>(c.y)};
+}
+
+void EvidenceGrid::clear() {
+  std::fill(cells_.begin(), cells_.end(), static_cast<std::int16_t>(options_.prior_log_odds));
+}
+
+bool EvidenceGrid::same_geometry(const EvidenceGrid& o) const {
+  return options_.width == o.options_.width && options_.height == o.options_.height &&
+         options_.resolution_m == o.options_.resolution_m &&
+         options_.prior_log_odds == o.options_.prior_log_odds &&
+         options_.min_log_odds == o.options_.min_log_odds &&
+         options_.max_log_odds == o.options_.max_log_odds;
+}
+
+bool EvidenceGrid::copy_from(const EvidenceGrid& other) {
+  if (!same_geometry(other)) return false;
+  std::copy(other.cells_.begin(), other.cells_.end(), cells_.begin());
+  return true;
+}
+
+int EvidenceGrid::count(CellState s) const {
+  int n = 0;
+  for (const std::int16_t c : cells_) n += state_of(c) == s ? 1 : 0;
+  return n;
+}
+
+std::uint64_t EvidenceGrid::state_hash() const {
+  hal::Fnv1a h;
+  h.add(options_.width);
+  h.add(options_.height);
+  h.add(options_.resolution_m);
+  h.add(options_.prior_log_odds);
+  h.add(options_.min_log_odds);
+  h.add(options_.max_log_odds);
+  h.add_bytes(cells_.data(), cells_.size() * sizeof(std::int16_t));
+  return h.value();
+}
+
+}  // namespace magellan::controller::grid

@@ -1,0 +1,41 @@
+// Laser rangefinder model: narrow rays (paper 2.2.1).
+#include "controller/grid/laser_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "controller/grid/cell_ray.hpp"
+
+namespace magellan::controller::grid {
+
+const char* validate(const LaserModelOptions& o) {
+  if (o.occupied_log_odds <= 0) return "laser occupied_log_odds must be positive";
+  if (o.free_log_odds >= 0) return "laser free_log_odds must be negative";
+  if (!(o.no_return_free_range_m >= 0.0)) return "laser no_return_free_range_m must be >= 0";
+  return nullptr;
+}
+
+LaserModel::LaserModel(const LaserModelOptions& options, const hal::LaserConfig& laser)
+    : options_(options), laser_(laser) {
+  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  if (!(laser_.max_range_m > 0.0)) throw std::invalid_argument("laser max range must be positive");
+}
+
+int LaserModel::fuse(EvidenceGrid& grid, const hal::Pose2& ray, double range_m) const {
+  if (!(range_m >= laser_.min_range_m) || !(range_m > 0.0)) return 0;  // also rejects NaN
+  if (!std::isfinite(ray.x) || !std::isfinite(ray.y)) return 0;
+  const bool no_return = range_m >= laser_.max_range_m;
+  const double length =
+      no_return ? std::min(options_.no_return_free_range_m, laser_.max_range_m) : range_m;
+  if (!(length > 0.0)) return 0;
+  const hal::Vec2 o{ray.x, ray.y};
+  int changed = 0;
+  trace_cells(grid, o, o + hal::unit(ray.theta) * length, [&](Cell c, bool last) {
+    grid.add(c.x, c.y, last && !no_return ? options_.occupied_log_odds : options_.free_log_odds);
+    ++changed;
+  });
+  return changed;
+}
+
+}  // namespace magellan::controller::grid

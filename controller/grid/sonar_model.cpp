@@ -1,0 +1,121 @@
+// Sonar sensor model: Moravec-Elfes cone (paper 2.2.1).
+#include "controller/grid/sonar_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace magellan::controller::grid {
+
+const char* validate(const SonarModelOptions& o) {
+  if (o.occupied_log_odds <= 0) return "sonar occupied_log_odds must be positive";
+  if (o.free_log_odds >= 0) return "sonar free_log_odds must be negative";
+  if (!(o.arc_thickness_m > 0.0)) return "sonar arc_thickness_m must be positive";
+  if (!(o.range_falloff >= 0.0 && o.range_falloff < 1.0))
+    return "sonar range_falloff must be in [0, 1)";
+  if (!(o.no_echo_free_range_m >= 0.0)) return "sonar no_echo_free_range_m must be >= 0";
+  if (!(o.no_echo_free_scale > 0.0 && o.no_echo_free_scale <= 1.0))
+    return "sonar no_echo_free_scale must be in (0, 1]";
+  return nullptr;
+}
+
+SonarModel::SonarModel(const SonarModelOptions& options, const hal::SonarConfig& sonar)
+    : options_(options), sonar_(sonar) {
+  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  if (!(sonar_.cone_rad > 0.0 && sonar_.cone_rad < hal::kPi) || !(sonar_.max_range_m > 0.0))
+    throw std::invalid_argument("sonar cone must be in (0, 180) deg and max range positive");
+  half_cone_ = 0.5 * sonar_.cone_rad;
+  tan_half_cone_ = std::tan(half_cone_);
+  for (int b = 0; b < kAngleBins; ++b) {
+    const double alpha = std::atan((b + 0.5) / kAngleBins * tan_half_cone_);
+    const double q = alpha / half_cone_;
+    angle_weight_[b] = 1.0 - q * q;
+  }
+}
+
+int SonarModel::fuse(EvidenceGrid& grid, const hal::Pose2& sensor, double range_m) const {
+  if (!(range_m > 0.0) || !std::isfinite(sensor.x) || !std::isfinite(sensor.y)) return 0;
+  const bool no_echo = range_m >= sonar_.max_range_m;
+  const double range = std::max(range_m, sonar_.min_range_m);
+  const double res = grid.resolution();
+  const double arc_half = 0.5 * options_.arc_thickness_m;
+  // Cells are considered out to `reach` (cell centres): the far side of the arc, or the
+  // no-echo clearing limit.
+  const double reach = no_echo ? std::min(options_.no_echo_free_range_m, sonar_.max_range_m)
+                               : range + std::max(arc_half, res * 0.7072);
+  if (!(reach > 0.0)) return 0;
+
+  // Bounding box of the cone sector: apex, the two edge ends, and any axis-aligned extreme
+  // direction inside the cone.
+  const hal::Vec2 o{sensor.x, sensor.y};
+  double x0 = o.x, x1 = o.x, y0 = o.y, y1 = o.y;
+  auto include = [&](double a) {
+    const hal::Vec2 p = o + hal::unit(a) * reach;
+    x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+  };
+  include(sensor.theta - half_cone_);
+  include(sensor.theta + half_cone_);
+  for (int q = 0; q < 4; ++q) {
+    const double cardinal = q * 0.5 * hal::kPi;
+    if (std::abs(hal::wrap_angle(cardinal - sensor.theta)) <= half_cone_) include(cardinal);
+  }
+  const hal::Vec2 lo = grid.to_cell_coordinates({x0, y0});
+  const hal::Vec2 hi = grid.to_cell_coordinates({x1, y1});
+  const int cx0 = std::max(0, static_cast<int>(std::floor(lo.x)));
+  const int cy0 = std::max(0, static_cast<int>(std::floor(lo.y)));
+  const int cx1 = std::min(grid.width() - 1, static_cast<int>(std::floor(hi.x)));
+  const int cy1 = std::min(grid.height() - 1, static_cast<int>(std::floor(hi.y)));
+
+  const hal::Vec2 axis = hal::unit(sensor.theta);
+  const double falloff = options_.range_falloff / sonar_.max_range_m;
+  const double occ_weight =
+      options_.occupied_log_odds * (1.0 - falloff * std::min(range, sonar_.max_range_m));
+  const double free_peak = options_.free_log_odds * (no_echo ? options_.no_echo_free_scale : 1.0);
+  // Close to the transducer the cone may hold no cell centre at the range; the cell on the
+  // axis at the range then takes the echo, so a near obstacle is never lost.
+  Cell axis_cell{-1, -1};
+  if (!no_echo) axis_cell = grid.world_to_cell(o + axis * range).value_or(Cell{-1, -1});
+  bool axis_cell_marked = false;
+  int changed = 0;
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const hal::Vec2 d = grid.cell_centre(cx, cy) - o;
+      const double along = hal::dot(d, axis);
+      if (!(along > 0.0)) continue;
+      const double across = std::abs(hal::cross(axis, d));
+      const double edge = along * tan_half_cone_;
+      if (across > edge) continue;
+      const double r = std::sqrt(along * along + across * across);
+      if (r > reach) continue;
+      const int bin = std::min(kAngleBins - 1, static_cast<int>(across / edge * kAngleBins));
+      const double aw = angle_weight_[bin];
+      double inc = 0.0;
+      if (no_echo) {
+        inc = free_peak * aw * (1.0 - falloff * r);
+      } else {
+        // Half the cell's extent along the ray: the arc crosses the cell when |r - range| is
+        // within it, whatever the ray direction.
+        const double radial_half = 0.5 * res * (std::abs(d.x) + std::abs(d.y)) / r;
+        const double h = std::max(arc_half, radial_half);
+        if (r < range - h)
+          inc = free_peak * aw * (1.0 - falloff * r);
+        else if (r <= range + h) {
+          inc = occ_weight * aw;
+          axis_cell_marked |= axis_cell == Cell{cx, cy};
+        }
+      }
+      const int delta = static_cast<int>(std::lround(inc));
+      if (delta != 0) {
+        grid.add(cx, cy, delta);
+        ++changed;
+      }
+    }
+  }
+  if (axis_cell.x >= 0 && !axis_cell_marked) {
+    const int delta = static_cast<int>(std::lround(occ_weight));
+    if (delta != 0) grid.add(axis_cell.x, axis_cell.y, delta), ++changed;
+  }
+  return changed;
+}
+
+}  // namespace magellan::controller::grid

@@ -1,0 +1,134 @@
+// Recognition over all stored grids (paper 2.3), exact for the two best grids.
+#include "controller/match/multi_grid_search.hpp"
+
+#include <stdexcept>
+
+namespace magellan::controller::match {
+
+HillClimbOptions paper_recognition_options() {
+  HillClimbOptions o;
+  o.initial_step_m = 2.0 * 15.24 / 128.0;
+  o.initial_step_rad = hal::deg_to_rad(2.0);
+  o.max_offset_m = 0.6;
+  o.max_rotation_rad = hal::deg_to_rad(5.0);
+  o.distinct_offset_m = 2.0 * 15.24 / 128.0;
+  o.distinct_rotation_rad = hal::deg_to_rad(2.0);
+  return o;
+}
+
+MultiGridSearch::MultiGridSearch(const MultiGridSearchOptions& options, int angle_count)
+    : options_(options), search_(options.search, angle_count), hill_(options.paper) {
+  if (options_.max_grids < 1) throw std::invalid_argument("max_grids must be >= 1");
+  stored_.reserve(options_.max_grids);
+  lattice_.reserve(options_.max_grids);
+}
+
+bool MultiGridSearch::begin(std::span<const PooledGrid* const> stored, bool need_blocks) {
+  status_ = SearchStatus::kIdle;
+  stored_.clear();
+  lattice_.clear();
+  best_ = second_ = -1;
+  winner_ = MatchResult{};
+  evaluations_ = 0;
+  next_ = 0;
+  final_ = false;
+  if (stored.size() > static_cast<std::size_t>(options_.max_grids)) return false;
+  const int block = GlobalSearch::required_block(options_.search.window_cells);
+  for (const PooledGrid* g : stored) {
+    if (g == nullptr || !g->ready()) return false;
+    if (need_blocks && (!compatible(*rec_, *g) || g->max_block() < block)) return false;
+  }
+  stored_.assign(stored.begin(), stored.end());
+  lattice_.assign(stored.size(), -1);
+  status_ = stored_.empty() ? SearchStatus::kDone : SearchStatus::kRunning;
+  if (!stored_.empty()) start_next();
+  return true;
+}
+
+bool MultiGridSearch::start(const RotatedGridSet& rec, std::span<const PooledGrid* const> stored,
+                            Metric metric) {
+  rec_ = &rec;
+  metric_ = metric;
+  paper_ = false;
+  return begin(stored, true);
+}
+
+bool MultiGridSearch::start_paper(const grid::EvidenceGrid& rec,
+                                  std::span<const PooledGrid* const> stored, Metric metric,
+                                  const CellTransform& initial) {
+  rec_grid_ = &rec;
+  metric_ = metric;
+  initial_ = initial;
+  paper_ = true;
+  for (const PooledGrid* g : stored)
+    if (g != nullptr && g->ready() && g->grid()->resolution() != rec.resolution()) return false;
+  return begin(stored, false);
+}
+
+int MultiGridSearch::place_margin() const {
+  if (best_ < 0) return 0;
+  return lattice_[best_] - (second_ >= 0 ? lattice_[second_] : 0);
+}
+
+// Begins the search of grid next_ (or the winner's full search once every grid is done).
+void MultiGridSearch::start_next() {
+  if (paper_) {
+    hill_.start(*rec_grid_, *stored_[next_]->grid(), metric_, initial_);
+    return;
+  }
+  if (next_ == static_cast<int>(stored_.size())) {
+    final_ = true;
+    search_.start(*rec_, *stored_[best_], GlobalSearch::Request{metric_});
+    return;
+  }
+  GlobalSearch::Request r{metric_};
+  r.best_only = true;
+  r.floor_score = second_ >= 0 ? lattice_[second_] : -1;
+  search_.start(*rec_, *stored_[next_], r);
+}
+
+void MultiGridSearch::record(int score) {
+  lattice_[next_] = score;
+  if (best_ < 0 || score > lattice_[best_]) {
+    second_ = best_, best_ = next_;
+  } else if (second_ < 0 || score > lattice_[second_]) {
+    second_ = next_;
+  }
+}
+
+SearchStatus MultiGridSearch::step(std::int64_t budget) {
+  std::int64_t used = 0;
+  while (status_ == SearchStatus::kRunning) {
+    if (paper_) {
+      const std::int64_t before = hill_.evaluations();
+      const SearchStatus s = hill_.step(budget - used);
+      used += hill_.evaluations() - before;
+      if (s != SearchStatus::kDone) break;
+      evaluations_ += hill_.evaluations();
+      record(hill_.result().score);
+      if (best_ == next_) winner_ = hill_.result();
+      if (++next_ == static_cast<int>(stored_.size()))
+        status_ = SearchStatus::kDone;
+      else
+        start_next();
+      continue;
+    }
+    const std::int64_t before = search_.evaluations_so_far();
+    const SearchStatus s = search_.step(budget - used);
+    used += search_.evaluations_so_far() - before;
+    if (s != SearchStatus::kDone) break;
+    evaluations_ += search_.result().evaluations;
+    if (final_) {
+      winner_ = search_.result();
+      status_ = SearchStatus::kDone;
+      break;
+    }
+    // Grids that fell below the floor keep -1: they are not among the two best.
+    if (!search_.below_floor()) record(search_.lattice_score());
+    ++next_;
+    start_next();
+  }
+  return status_;
+}
+
+}  // namespace magellan::controller::match

@@ -1,0 +1,86 @@
+// Place recognition against every stored grid (paper 2.3: "the system repeats this process for
+// each of the stored grids and selects the grid with the highest match score"), with the
+// global search of match/global_search.hpp per grid. Grids are searched in order, each pruned
+// against the second-best lattice score of the grids before it, so the two best grids get
+// exact lattice scores and the others are only shown not to be among them. The winner is then
+// searched again in full: its heading runner-up and the hill-climb refinement.
+//
+// The paper's own recognition is selectable too (start_paper): a hill climb per stored grid
+// from one initial estimate, every grid scored exactly.
+//
+// Sliced like the searches it runs: step(budget) spends at most `budget` evaluations, and the
+// result does not depend on the slicing.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "controller/match/global_search.hpp"
+
+namespace magellan::controller::match {
+
+// The paper's matcher for recognition: steps of 2 cells and 2 deg halved down to 1/8, within
+// +-0.6 m and +-5 deg of the initial estimate (the paper needed a heading prior of +-5 deg).
+HillClimbOptions paper_recognition_options();
+
+struct MultiGridSearchOptions {
+  GlobalSearchOptions search;  // start(): per grid window, runner-up neighbourhood, refinement
+  HillClimbOptions paper = paper_recognition_options();  // start_paper(): the climb per grid
+  int max_grids = 256;  // capacity: stored grids one recognition can take
+};
+
+class MultiGridSearch {
+ public:
+  // Scratch for `angle_count` angles and max_grids grids. Throws std::invalid_argument on
+  // invalid options.
+  MultiGridSearch(const MultiGridSearchOptions& options, int angle_count);
+  MultiGridSearch(const MultiGridSearch&) = delete;
+  MultiGridSearch& operator=(const MultiGridSearch&) = delete;
+
+  // Begins recognizing `rec` among `stored` (pointers copied; the grids are borrowed until
+  // done). False, and idle, when there are more than max_grids grids or one of them cannot be
+  // searched against rec.
+  bool start(const RotatedGridSet& rec, std::span<const PooledGrid* const> stored, Metric metric);
+  // The paper's matcher instead: per grid, HillClimb from `initial` (cells, rad) on the
+  // reference metric. Every grid's score is exact; lattice_score(i) holds grid i's climb score.
+  bool start_paper(const grid::EvidenceGrid& rec, std::span<const PooledGrid* const> stored,
+                   Metric metric, const CellTransform& initial);
+  SearchStatus step(std::int64_t budget);
+  SearchStatus status() const { return status_; }
+
+  int best_index() const { return best_; }      // -1 when there are no grids
+  int second_index() const { return second_; }  // -1 when there is one grid
+  // The winner's full result (refined transform, runner-up heading within the winner).
+  const MatchResult& best() const { return winner_; }
+  // Lattice score of grid i when it is one of the two best, else -1 (it could not beat them);
+  // with start_paper(), the climb's score of every grid.
+  int lattice_score(int i) const { return lattice_[i]; }
+  // Winner's lattice score minus the second grid's: how clearly the place was recognized.
+  int place_margin() const;
+  std::int64_t evaluations() const { return evaluations_; }
+
+ private:
+  bool begin(std::span<const PooledGrid* const> stored, bool need_blocks);
+  void record(int score);
+  void start_next();
+
+  MultiGridSearchOptions options_;
+  GlobalSearch search_;
+  HillClimb hill_;
+  bool paper_ = false;
+  const grid::EvidenceGrid* rec_grid_ = nullptr;
+  CellTransform initial_;
+  std::vector<const PooledGrid*> stored_;
+  std::vector<int> lattice_;
+  const RotatedGridSet* rec_ = nullptr;
+  Metric metric_ = Metric::kThreeState;
+  SearchStatus status_ = SearchStatus::kIdle;
+  int next_ = 0;        // grid being scanned; == size once the winner's full search runs
+  bool final_ = false;  // the winner's full search is running
+  int best_ = -1, second_ = -1;
+  MatchResult winner_;
+  std::int64_t evaluations_ = 0;
+};
+
+}  // namespace magellan::controller::match

@@ -1,0 +1,28 @@
+// Reference match score, one cell at a time (paper 2.3 and 2.4).
+#include "controller/match/reference_score.hpp"
+
+#include "controller/match/cell_mapping.hpp"
+
+namespace magellan::controller::match {
+
+int reference_score(const grid::EvidenceGrid& rec, const grid::EvidenceGrid& stored,
+                    const CellTransform& t, Metric metric) {
+  const Rotation rot(t.theta);
+  const int w = stored.width();
+  const int h = stored.height();
+  int score = 0;
+  for (int jy = 0; jy < h; ++jy) {
+    const double v = (jy + 0.5 - 0.5 * h) - t.y;
+    for (int jx = 0; jx < w; ++jx) {
+      const double u = (jx + 0.5 - 0.5 * w) - t.x;
+      int sx = 0, sy = 0;
+      const grid::CellState r = source_cell(rot, u, v, rec.width(), rec.height(), sx, sy)
+                                    ? rec.state(sx, sy)
+                                    : grid::CellState::kUnknown;
+      score += cell_score(r, stored.state(jx, jy), metric);
+    }
+  }
+  return score;
+}
+
+}  // namespace magellan::controller::match

@@ -1,0 +1,141 @@
+// Rotated bit-plane copies of a recognition grid (DESIGN.md section 6).
+#include "controller/match/rotated_grid_set.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "controller/match/cell_mapping.hpp"
+
+namespace magellan::controller::match {
+
+const char* validate(const RotatedGridSetOptions& o) {
+  if (o.angle_count < 1 || o.angle_count > 36000) return "angle_count must be in [1, 36000]";
+  return nullptr;
+}
+
+RotatedGridSet::RotatedGridSet(const RotatedGridSetOptions& options, int grid_width,
+                               int grid_height)
+    : options_(options), width_(grid_width), height_(grid_height) {
+  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  if (width_ < 2 || height_ < 2 || width_ % 2 || height_ % 2 || width_ > 4096 || height_ > 4096)
+    throw std::invalid_argument("rotated grids need even grid sizes in [2, 4096]");
+  // Holds the grid at any rotation with a cell to spare; even, so that offsets between the
+  // span and an even-sized stored grid are whole cells.
+  const double diagonal = std::sqrt(double(width_) * width_ + double(height_) * height_);
+  span_ = static_cast<int>(std::ceil(diagonal)) + 2;
+  span_ += span_ % 2;
+  words_ = (span_ + 63) / 64 + 2;
+  planes_.assign(static_cast<std::size_t>(options_.angle_count) * span_ * 2 * words_, 0);
+  extents_.assign(options_.angle_count, Extent{});
+  states_.assign(static_cast<std::size_t>(width_) * height_, 0);
+}
+
+double RotatedGridSet::angle(int k) const {
+  const int n = options_.angle_count;
+  const int signed_k = 2 * k < n ? k : k - n;
+  return signed_k * (hal::kTwoPi / n);
+}
+
+int RotatedGridSet::nearest_index(double theta) const {
+  const int n = options_.angle_count;
+  const double steps = hal::wrap_angle_positive(theta) / (hal::kTwoPi / n);
+  return static_cast<int>(std::lround(steps)) % n;
+}
+
+bool RotatedGridSet::start(const grid::EvidenceGrid& rec) {
+  status_ = SearchStatus::kIdle;
+  rec_ = nullptr;
+  if (rec.width() != width_ || rec.height() != height_) return false;
+  rec_ = &rec;
+  content_x0_ = width_, content_x1_ = -1, content_y0_ = height_, content_y1_ = -1;
+  for (int y = 0; y < height_; ++y) {
+    for (int x = 0; x < width_; ++x) {
+      const grid::CellState s = rec.state(x, y);
+      states_[y * width_ + x] = static_cast<std::uint8_t>(s);
+      if (s == grid::CellState::kUnknown) continue;
+      content_x0_ = std::min(content_x0_, x), content_x1_ = std::max(content_x1_, x);
+      content_y0_ = std::min(content_y0_, y), content_y1_ = std::max(content_y1_, y);
+    }
+  }
+  next_ = 0;
+  status_ = SearchStatus::kRunning;
+  return true;
+}
+
+SearchStatus RotatedGridSet::step(std::int64_t budget) {
+  if (status_ != SearchStatus::kRunning) return status_;
+  for (std::int64_t used = 0; used < budget && next_ < options_.angle_count; ++used)
+    rotate(next_++);
+  if (next_ == options_.angle_count) status_ = SearchStatus::kDone;
+  return status_;
+}
+
+bool RotatedGridSet::prepare(const grid::EvidenceGrid& rec) {
+  if (!start(rec)) return false;
+  step(options_.angle_count);
+  return true;
+}
+
+void RotatedGridSet::rotate(int k) {
+  std::uint64_t* base = planes_.data() + static_cast<std::size_t>(k) * span_ * 2 * words_;
+  std::fill(base, base + static_cast<std::size_t>(span_) * 2 * words_, 0);
+  Extent e;
+  if (content_x1_ >= content_x0_) {
+    const Rotation rot(angle(k));
+    // Bounding box in D of the rotated content box, with a cell and a half to spare for
+    // rounding; every D cell outside it maps outside the content box.
+    const double cx[2] = {content_x0_ - 0.5 * width_, content_x1_ + 1 - 0.5 * width_};
+    const double cy[2] = {content_y0_ - 0.5 * height_, content_y1_ + 1 - 0.5 * height_};
+    double lox = 1e300, hix = -1e300, loy = 1e300, hiy = -1e300;
+    for (const double px : cx) {
+      for (const double py : cy) {
+        const double qx = rot.c * px - rot.s * py, qy = rot.s * px + rot.c * py;
+        lox = std::min(lox, qx), hix = std::max(hix, qx);
+        loy = std::min(loy, qy), hiy = std::max(hiy, qy);
+      }
+    }
+    const double half = 0.5 * span_;
+    const int x0 = std::max(0, static_cast<int>(std::floor(lox + half - 1.5)));
+    const int x1 = std::min(span_ - 1, static_cast<int>(std::floor(hix + half + 1.5)));
+    const int y0 = std::max(0, static_cast<int>(std::floor(loy + half - 1.5)));
+    const int y1 = std::min(span_ - 1, static_cast<int>(std::floor(hiy + half + 1.5)));
+    // Per row, the u interval whose sources fall in the content box (a line through a box),
+    // widened by two cells for rounding.
+    const double bx0 = cx[0], bx1 = cx[1], by0 = cy[0], by1 = cy[1];
+    for (int my = y0; my <= y1; ++my) {
+      const double v = my + 0.5 - 0.5 * span_;
+      double ulo = -1e300, uhi = 1e300;
+      auto clip = [&](double a, double b, double lo, double hi) {  // a u + b in [lo, hi]
+        if (std::abs(a) < 1e-9) {
+          if (b < lo - 1.0 || b > hi + 1.0) ulo = 1e300;
+          return;
+        }
+        const double p = (lo - b) / a, q = (hi - b) / a;
+        ulo = std::max(ulo, std::min(p, q)), uhi = std::min(uhi, std::max(p, q));
+      };
+      clip(rot.c, rot.s * v, bx0, bx1);
+      clip(-rot.s, rot.c * v, by0, by1);
+      if (ulo > uhi) continue;
+      const int row_x0 = std::max(x0, static_cast<int>(std::floor(ulo + half - 0.5)) - 2);
+      const int row_x1 = std::min(x1, static_cast<int>(std::ceil(uhi + half - 0.5)) + 2);
+      std::uint64_t* occ = base + static_cast<std::size_t>(my) * 2 * words_;
+      std::uint64_t* fre = occ + words_;
+      for (int mx = row_x0; mx <= row_x1; ++mx) {
+        const double u = mx + 0.5 - 0.5 * span_;
+        int sx = 0, sy = 0;
+        if (!source_cell(rot, u, v, width_, height_, sx, sy)) continue;
+        const auto s = static_cast<grid::CellState>(states_[sy * width_ + sx]);
+        if (s == grid::CellState::kUnknown) continue;
+        const int bit = 64 + mx;
+        (s == grid::CellState::kOccupied ? occ : fre)[bit >> 6] |= std::uint64_t{1} << (bit & 63);
+        if (e.empty) e = Extent{false, my, my, mx, mx};
+        e.row_hi = my;
+        e.col_lo = std::min(e.col_lo, mx), e.col_hi = std::max(e.col_hi, mx);
+      }
+    }
+  }
+  extents_[k] = e;
+}
+
+}  // namespace magellan::controller::match

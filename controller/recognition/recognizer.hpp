@@ -1,0 +1,111 @@
+// Place recognition (paper 2.3) as a bounded job: the recognition grid is matched against
+// every stored place grid, a slice of work per tick, and the places are ranked. The best
+// transform becomes a pose in that place's room frame; below the score and margin thresholds
+// the answer is "unknown" or "ambiguous" rather than a guess.
+//
+// Two matchers: the paper's hill climb from a heading prior (it needed the heading to +-5 deg,
+// footnote 3), and the fast global search over 360 deg with no prior (match/global_search.hpp).
+// The result never depends on how the work was sliced.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "controller/core/world_map.hpp"
+#include "controller/match/global_search.hpp"
+#include "controller/match/hill_climb.hpp"
+#include "controller/match/rotated_grid_set.hpp"
+
+namespace magellan::controller::recognition {
+
+enum class Matcher : std::uint8_t {
+  kFast = 0,   // bit-plane branch-and-bound over 360 deg, then hill-climb refinement
+  kPaper = 1,  // the paper's hill climb from the heading prior, per place
+};
+
+enum class RecognitionStatus : std::uint8_t {
+  kRecognized = 0,
+  kUnknown = 1,    // the best match explains too little of what the robot sees
+  kAmbiguous = 2,  // another place or pose scores nearly as well
+  kNoPlaces = 3,   // nothing taught yet
+};
+
+const char* to_string(RecognitionStatus s);
+
+struct RecognizerOptions {
+  Matcher matcher = Matcher::kFast;
+  match::RotatedGridSetOptions rotations;  // angles precomputed for the fast matcher
+  match::GlobalSearchOptions global;       // translation window, runner-up rule, refinement
+  match::HillClimbOptions paper = paper_hill_climb_defaults();  // the paper matcher
+  // Known recognition cells that must agree with the stored grid at the best transform
+  // (fraction of the recognition grid's known cells) for the answer not to be "unknown".
+  double min_agreement = 0.55;
+  // Score lead of the best place over the next place, and of the best pose over a distinct
+  // pose of the same place, below which the answer is "ambiguous" (cells).
+  int min_margin = 25;
+
+  static match::HillClimbOptions paper_hill_climb_defaults();
+  void validate() const;  // throws std::invalid_argument
+};
+
+struct PlaceScore {
+  int place = -1;
+  int score = 0;                // final (refined) score against that place
+  int within_margin = 0;        // lead over a distinct pose of the same place
+  match::CellTransform transform;
+  std::int64_t evaluations = 0;
+};
+
+struct RecognitionResult {
+  RecognitionStatus status = RecognitionStatus::kNoPlaces;
+  int place = -1;               // best place
+  int room = -1;                // its room
+  hal::Pose2 pose_in_place;     // the robot (recognition grid origin) in the place grid frame
+  hal::Pose2 pose_in_room;      // the same in the room frame
+  int score = 0;
+  int runner_up_score = 0;      // the next best place (or distinct pose, whichever is closer)
+  int margin = 0;
+  double agreement = 0.0;       // fraction of the recognition grid's known cells that agree
+  std::int64_t evaluations = 0; // all places, all kinds
+};
+
+class Recognizer {
+ public:
+  Recognizer(const RecognizerOptions& options, int max_places, int grid_width, int grid_height);
+  Recognizer(const Recognizer&) = delete;
+  Recognizer& operator=(const Recognizer&) = delete;
+
+  // Begins matching `rec` against every place of `map` (both borrowed until done).
+  // heading_prior_rad: expected rotation of the recognition grid relative to the place grids
+  // (the paper matcher starts there; the fast matcher needs none).
+  void start(const grid::EvidenceGrid& rec, const core::WorldMap& map, double heading_prior_rad);
+  // Spends at most `budget` work units (match evaluations, rotated copies).
+  match::SearchStatus step(std::int64_t budget);
+  match::SearchStatus status() const { return status_; }
+  const RecognitionResult& result() const { return result_; }
+  // Places by score, best first (valid once done).
+  const std::vector<PlaceScore>& ranking() const { return ranking_; }
+  const RecognizerOptions& options() const { return options_; }
+
+ private:
+  void start_place();
+  void finish_place(const match::MatchResult& r);
+  void finish();
+
+  RecognizerOptions options_;
+  match::RotatedGridSet rotated_;
+  match::GlobalSearch global_;
+  match::HillClimb paper_;
+  std::vector<PlaceScore> ranking_;
+  const grid::EvidenceGrid* rec_ = nullptr;
+  const core::WorldMap* map_ = nullptr;
+  double heading_prior_ = 0.0;
+  int place_ = 0;  // place being matched
+  bool place_started_ = false;
+  bool rotating_ = false;
+  match::SearchStatus status_ = match::SearchStatus::kIdle;
+  std::int64_t evaluations_ = 0;
+  RecognitionResult result_;
+};
+
+}  // namespace magellan::controller::recognition

@@ -1,0 +1,62 @@
+// The taught map (DESIGN.md section 11): rooms with their grids and frames, the transforms
+// between adjacent rooms, and places with their poses and grids. Every write is atomic on its
+// own and joins an open Batch.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "storage/database.hpp"
+#include "storage/records.hpp"
+
+namespace magellan::storage {
+
+// Everything MapStore holds, in name order.
+struct MapRecord {
+  std::vector<RoomRecord> rooms;
+  std::vector<PlaceRecord> places;
+  std::vector<RoomTransform> transforms;
+
+  bool operator==(const MapRecord&) const = default;
+};
+
+class MapStore {
+ public:
+  explicit MapStore(Database& db) : db_(db) {}  // borrows db
+
+  // True when at least one room is stored (a map was taught).
+  bool has_map();
+
+  // Adds the room, or replaces the grid and frame of the room of that name.
+  void write_room(const RoomRecord& room);
+  std::optional<RoomRecord> read_room(const std::string& name);
+  std::vector<std::string> room_names();
+
+  // Adds the place, or replaces the room, pose and grid of the place of that name. The room
+  // must exist.
+  void write_place(const PlaceRecord& place);
+  std::optional<PlaceRecord> read_place(const std::string& name);
+  // Place names in name order, of one room or (room empty) of all rooms.
+  std::vector<std::string> place_names(const std::string& room = "");
+
+  // Adds or replaces the transform from -> to. Both rooms must exist.
+  void write_transform(const RoomTransform& transform);
+  // The stored transform from -> to, or the inverse of a stored to -> from.
+  std::optional<RoomTransform> read_transform(const std::string& from, const std::string& to);
+
+  MapRecord read_all();
+
+  // `--replace`: removes every room, place, grid and transform, and every link with its
+  // history (links join places that no longer exist), then writes map; all in one step.
+  // Runs and recognition results stay (their place references become NULL).
+  void replace_all(const MapRecord& map);
+
+ private:
+  std::int64_t room_id(const std::string& name);  // throws when missing
+  std::vector<RoomTransform> read_transforms();
+
+  Database& db_;
+};
+
+}  // namespace magellan::storage
