@@ -261,9 +261,10 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       const std::string fast = std::string("BM_FastScore/") + arg;
       if (!medians_.count(ref) || !medians_.count(fast)) continue;
       std::printf(
-          "summary %s: reference %.3f us/eval, fast %.4f us/eval, fast/reference speed ratio "
-          "%.1fx\n",
-          arg, medians_[ref], medians_[fast], medians_[ref] / medians_[fast]);
+          "summary %s: reference %.3f us/eval (cpu %.3f), fast %.4f us/eval (cpu %.4f), "
+          "fast/reference speed ratio %.1fx (cpu %.1fx)\n",
+          arg, medians_[ref], cpu_[ref], medians_[fast], cpu_[fast], medians_[ref] / medians_[fast],
+          cpu_[ref] / cpu_[fast]);
     }
     for (const std::string& name : order_) {
       if (name.rfind("BM_Global", 0) == 0 || name.rfind("BM_Rotate", 0) == 0 ||

@@ -167,7 +167,9 @@ CheckReport check_database(const std::string& path, const CheckOptions& options)
   // naming the file; SQLite's own complaints about the file come through it too.
   std::unique_ptr<Database> db;
   try {
-    db = std::make_unique<Database>(path, OpenMode::kReadOnly);
+    DatabaseOptions options;
+    options.verify_on_open = false;  // the checks below report damage in detail
+    db = std::make_unique<Database>(path, OpenMode::kReadOnly, options);
   } catch (const std::exception& e) {
     c.item("schema", false, "refused");
     report.faults.push_back(e.what());

@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "storage/database_file.hpp"
 #include "storage/migrations.hpp"
@@ -91,11 +92,20 @@ void Database::open_read_only(const DatabaseOptions& options) {
   // access when the file allows it: recovery writes only the -shm file, query_only refuses
   // every change, and with no checkpoint on close the database file itself is never written.
   guarded("cannot open for reading", [&] {
-    try {
-      db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE, options.busy_timeout_ms);
-    } catch (const SQLite::Exception&) {
-      db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READONLY, options.busy_timeout_ms);
+    // A hot rollback journal (not ours: magellan uses WAL) would be rolled back into the file
+    // by a writable connection, so then stay strictly read-only.
+    std::error_code ec;
+    const bool hot_journal = std::filesystem::exists(path_ + "-journal", ec);
+    if (!hot_journal) {
+      try {
+        db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE,
+                                                 options.busy_timeout_ms);
+      } catch (const SQLite::Exception&) {
+        // No write permission: a plain read-only connection still reads a recovered file.
+      }
     }
+    if (!db_)
+      db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READONLY, options.busy_timeout_ms);
     sqlite3_db_config(db_->getHandle(), SQLITE_DBCONFIG_NO_CKPT_ON_CLOSE, 1, nullptr);
     db_->exec("PRAGMA query_only = ON");
   });
@@ -110,7 +120,18 @@ void Database::open_read_only(const DatabaseOptions& options) {
   if (version < latest_schema_version())
     fail("has schema version " + std::to_string(version) + ", older than this program's " +
          std::to_string(latest_schema_version()) + "; open it for writing once to upgrade it");
+  verify(options);
   guarded("cannot set up the connection", [&] { db_->exec("PRAGMA foreign_keys = ON"); });
+}
+
+void Database::verify(const DatabaseOptions& options) {
+  if (!options.verify_on_open) return;
+  const std::string result = guarded("fails SQLite's quick_check", [&] {
+    SQLite::Statement q(*db_, "PRAGMA quick_check(1)");
+    return q.executeStep() ? q.getColumn(0).getString() : std::string("no answer");
+  });
+  if (result != "ok")
+    fail("fails SQLite's quick_check (" + result + "); run `magellan db check` for details");
 }
 
 void Database::open_read_write(const DatabaseOptions& options) {
@@ -127,6 +148,7 @@ void Database::open_read_write(const DatabaseOptions& options) {
            " tables but no magellan schema (user_version 0); refusing to write into another "
            "program's database");
   }
+  verify(options);
   guarded("cannot set up the connection", [&] {
     db_->exec("PRAGMA foreign_keys = ON");
     SQLite::Statement wal(*db_, "PRAGMA journal_mode = WAL");

@@ -28,13 +28,17 @@ struct DatabaseOptions {
   // cut, not only a crash of the program (NORMAL would only guarantee the latter with WAL).
   // A robot's battery can die at any moment; the host commits about ten times a second.
   bool synchronous_full = true;
+  // Run SQLite's quick_check on open and refuse a damaged file (a few milliseconds for a map
+  // database). `db check` turns it off to report the damage in detail instead.
+  bool verify_on_open = true;
 };
 
 class Database {
  public:
   // Opens path. Throws StorageError naming the file and the problem when it is missing (read
-  // only), not an SQLite database, damaged, holds no magellan schema (read only), or was
-  // written by a newer program (a newer schema is refused before SQLite touches the file).
+  // only), not an SQLite database, damaged (fails quick_check), holds no magellan schema (read
+  // only), or was written by a newer program (a newer schema is refused before SQLite opens
+  // the file). A refused file is left as it was.
   Database(std::string path, OpenMode mode, DatabaseOptions options = {});
   ~Database();
   Database(const Database&) = delete;
@@ -65,6 +69,7 @@ class Database {
   void open_read_only(const DatabaseOptions& options);
   void open_read_write(const DatabaseOptions& options);
   int read_user_version();
+  void verify(const DatabaseOptions& options);
 
   std::string path_;
   OpenMode mode_;

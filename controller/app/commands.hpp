@@ -6,6 +6,8 @@
 namespace magellan::app {
 
 void add_sim_command(CLI::App& app);
+void add_teach_command(CLI::App& app);
+void add_recognize_command(CLI::App& app);
 void add_db_command(CLI::App& app);
 void add_map_command(CLI::App& app);
 

@@ -22,6 +22,16 @@ class Table {
 };
 
 std::string fixed(double v, int decimals);
+
+// Order statistics of a sample (nearest-rank percentiles); all zero for an empty sample.
+struct Summary {
+  double mean = 0.0;
+  double median = 0.0;
+  double p95 = 0.0;
+  double max = 0.0;
+};
+Summary summarize(std::vector<double> values);
+toml::table summary_json(const Summary& s);
 inline constexpr double kInchesPerMetre = 1.0 / 0.0254;
 
 // Writes a table as pretty JSON to path; throws std::runtime_error naming the file on failure.

@@ -25,7 +25,7 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       sweep_(options.sweep, robot.base),
       fuser_(options.fusion, robot),
       map_(options.max_rooms, options.max_places, options.max_links, options.grid,
-           match::GlobalSearch::required_block(options.recognition.global.window_cells)),
+           match::GlobalSearch::required_block(options.recognition.search.search.window_cells)),
       scratch_grid_(options.grid),
       recognizer_(options.recognition, options.max_places, options.grid.width, options.grid.height) {}
 

@@ -17,6 +17,7 @@ const char* validate(const HillClimbOptions& o) {
   if (!(o.max_offset_m >= 0.0) || !(o.max_rotation_rad >= 0.0))
     return "hill climb bounds must be >= 0";
   if (o.max_evaluations < 1) return "hill climb max_evaluations must be >= 1";
+  if (o.sideways_moves < 0) return "hill climb sideways_moves must be >= 0";
   if (!(o.distinct_offset_m > 0.0) || !(o.distinct_rotation_rad > 0.0))
     return "hill climb distinct_offset_m and distinct_rotation_rad must be positive";
   return nullptr;
@@ -46,8 +47,9 @@ bool HillClimb::start(const grid::EvidenceGrid& rec, const grid::EvidenceGrid& s
   initial_ = current_ = initial;
   phase_ = Phase::kInitial;
   next_ = 0;
-  best_n_ = -1;
+  best_n_ = equal_n_ = -1;
   skip_ = -1;
+  sideways_left_ = options_.sideways_moves;
   converged_ = false;
   status_ = SearchStatus::kRunning;
   return true;
@@ -105,6 +107,7 @@ SearchStatus HillClimb::step(std::int64_t budget) {
         if (s > current_score_ && (best_n_ < 0 || s > best_n_score_)) {
           best_n_ = next_, best_n_score_ = s, best_n_t_ = t;
         }
+        if (s == current_score_ && equal_n_ < 0) equal_n_ = next_, equal_n_t_ = t;
         ++next_;
         continue;
       }
@@ -112,6 +115,10 @@ SearchStatus HillClimb::step(std::int64_t budget) {
         current_ = best_n_t_;
         current_score_ = best_n_score_;
         skip_ = best_n_ ^ 1;
+      } else if (equal_n_ >= 0 && sideways_left_ > 0) {  // across a plateau
+        current_ = equal_n_t_;
+        skip_ = equal_n_ ^ 1;
+        --sideways_left_;
       } else if (step_xy_ <= min_xy_ && step_th_ <= min_th_) {
         converged_ = true;
         phase_ = Phase::kProbes;
@@ -121,7 +128,7 @@ SearchStatus HillClimb::step(std::int64_t budget) {
         skip_ = -1;
       }
       next_ = 0;
-      best_n_ = -1;
+      best_n_ = equal_n_ = -1;
       continue;
     }
     // Probes at the neighbourhood's edge along each axis.

@@ -5,7 +5,8 @@
 // sub-cell refinement of the global search.
 //
 // Each iteration scores the six neighbours (+-x, +-y, +-theta at the current steps) inside the
-// bounds and moves to the best one that is strictly better (ties: the first in that order).
+// bounds and moves to the best one that is strictly better (ties: the first in that order);
+// with none better, it may move sideways to an equal one a bounded number of times.
 // The runner-up is the best score among the transforms the climb evaluated that lie outside
 // the neighbourhood of the final one; with probes on, the six transforms at the neighbourhood's
 // edge along each axis are scored too, so a ridge (a corridor) shows as a small margin.
@@ -32,6 +33,11 @@ struct HillClimbOptions {
   double distinct_offset_m = 15.24 / 128.0;
   double distinct_rotation_rad = hal::deg_to_rad(1.0);
   bool probe_runner_up = true;  // score the six neighbourhood-edge transforms at the end
+  // Moves to an equal-scoring neighbour allowed per climb when none is better. Nearest-cell
+  // sampling makes the score flat around lattice transforms (a small rotation moves no cell
+  // centre across a boundary near the origin), and a strict climb started there never leaves;
+  // 0 gives the strict climb.
+  int sideways_moves = 4;
 };
 
 const char* validate(const HillClimbOptions& options);
@@ -83,6 +89,9 @@ class HillClimb {
   int best_n_ = -1;  // best strictly improving neighbour so far
   int best_n_score_ = 0;
   CellTransform best_n_t_;
+  int equal_n_ = -1;  // first neighbour scoring the same as the current transform
+  CellTransform equal_n_t_;
+  int sideways_left_ = 0;
   int skip_ = -1;  // neighbour that leads back where the climb came from
   bool converged_ = false;
   MatchResult result_;

@@ -17,24 +17,10 @@ const char* to_string(RecognitionStatus s) {
   return "?";
 }
 
-match::HillClimbOptions RecognizerOptions::paper_hill_climb_defaults() {
-  // The paper's search: from the prior, a cell and a degree at a time, halving to an eighth;
-  // wide bounds, since the robot only starts "near the centre" of a place.
-  match::HillClimbOptions o;
-  o.initial_step_m = 2 * 15.24 / 128.0;
-  o.initial_step_rad = hal::deg_to_rad(2.0);
-  o.min_step_m = 15.24 / 1024.0;
-  o.min_step_rad = hal::deg_to_rad(0.125);
-  o.max_offset_m = 1.0;
-  o.max_rotation_rad = hal::deg_to_rad(30.0);
-  o.max_evaluations = 2000;
-  return o;
-}
-
 void RecognizerOptions::validate() const {
   if (const char* e = match::validate(rotations)) throw std::invalid_argument(e);
-  if (const char* e = match::validate(global)) throw std::invalid_argument(e);
-  if (const char* e = match::validate(paper)) throw std::invalid_argument(e);
+  if (const char* e = match::validate(search.search)) throw std::invalid_argument(e);
+  if (const char* e = match::validate(search.paper)) throw std::invalid_argument(e);
   if (!(min_agreement >= 0.0 && min_agreement <= 1.0))
     throw std::invalid_argument("recognizer min_agreement must be in [0, 1]");
   if (min_margin < 0) throw std::invalid_argument("recognizer min_margin must be >= 0");
@@ -45,13 +31,17 @@ const RecognizerOptions& validated(const RecognizerOptions& o) {
   o.validate();
   return o;
 }
+match::MultiGridSearchOptions with_capacity(match::MultiGridSearchOptions o, int max_places) {
+  o.max_grids = max_places;
+  return o;
+}
 }  // namespace
 
 Recognizer::Recognizer(const RecognizerOptions& options, int max_places, int w, int h)
     : options_(validated(options)),
       rotated_(options.rotations, w, h),
-      global_(options.global, options.rotations.angle_count),
-      paper_(options.paper) {
+      search_(with_capacity(options.search, max_places), options.rotations.angle_count) {
+  stored_.reserve(static_cast<std::size_t>(max_places));
   ranking_.reserve(static_cast<std::size_t>(max_places));
 }
 
@@ -59,90 +49,66 @@ void Recognizer::start(const grid::EvidenceGrid& rec, const core::WorldMap& map,
                        double heading_prior_rad) {
   rec_ = &rec;
   map_ = &map;
-  heading_prior_ = heading_prior_rad;
+  stored_.clear();
+  for (int i = 0; i < map.place_count(); ++i) stored_.push_back(&map.place(i).pooled);
   ranking_.clear();
-  place_ = 0;
-  place_started_ = false;
-  evaluations_ = 0;
+  rotation_work_ = 0;
   result_ = RecognitionResult{};
   status_ = match::SearchStatus::kRunning;
-  rotating_ = options_.matcher == Matcher::kFast && map.place_count() > 0;
-  if (rotating_) rotated_.start(rec);
-  if (map.place_count() == 0) finish();
-}
-
-void Recognizer::start_place() {
-  const core::Place& p = map_->place(place_);
+  rotating_ = false;
+  if (stored_.empty()) return finish();
   if (options_.matcher == Matcher::kFast) {
-    global_.start(rotated_, p.pooled, match::Metric::kThreeState);
-  } else {
-    paper_.start(*rec_, p.grid, match::Metric::kThreeState,
-                 match::CellTransform{0.0, 0.0, heading_prior_});
+    rotating_ = rotated_.start(rec);
+    if (!rotating_) return finish();
+  } else if (!search_.start_paper(rec, stored_, match::Metric::kThreeState,
+                                  match::CellTransform{0.0, 0.0, heading_prior_rad})) {
+    return finish();
   }
-  place_started_ = true;
-}
-
-void Recognizer::finish_place(const match::MatchResult& r) {
-  PlaceScore s;
-  s.place = place_;
-  s.score = r.valid ? r.score : 0;
-  s.within_margin = r.has_runner_up ? r.margin : r.score;
-  s.transform = r.transform;
-  s.evaluations = r.evaluations;
-  evaluations_ += r.evaluations;
-  ranking_.push_back(s);
-  place_started_ = false;
-  ++place_;
 }
 
 match::SearchStatus Recognizer::step(std::int64_t budget) {
   if (status_ != match::SearchStatus::kRunning) return status_;
-  while (budget > 0 && status_ == match::SearchStatus::kRunning) {
-    // Each sub-job spends at most the slice; what it leaves over waits for the next tick, so
-    // a slice never runs two kinds of work and the order of work is the same at any budget.
-    if (rotating_) {
-      if (rotated_.step(budget) == match::SearchStatus::kDone) rotating_ = false;
-      break;
+  // Each slice goes to one stage; what it leaves over waits for the next tick, so the work
+  // done is the same at any budget.
+  if (rotating_) {
+    const match::SearchStatus st = rotated_.step(budget);
+    rotation_work_ += std::min<std::int64_t>(budget, rotated_.angle_count());
+    if (st == match::SearchStatus::kDone) {
+      rotating_ = false;
+      if (!search_.start(rotated_, stored_, match::Metric::kThreeState)) finish();
     }
-    if (place_ >= map_->place_count()) {
-      finish();
-      break;
-    }
-    if (!place_started_) start_place();
-    const match::SearchStatus st =
-        options_.matcher == Matcher::kFast ? global_.step(budget) : paper_.step(budget);
-    if (st != match::SearchStatus::kRunning)
-      finish_place(options_.matcher == Matcher::kFast ? global_.result() : paper_.result());
-    if (place_ >= map_->place_count()) finish();
-    break;
+    return status_;
   }
+  if (search_.step(budget) == match::SearchStatus::kDone) finish();
   return status_;
 }
 
 void Recognizer::finish() {
   status_ = match::SearchStatus::kDone;
-  result_.evaluations = evaluations_;
-  if (ranking_.empty()) {
+  const bool searched = !stored_.empty() && search_.status() == match::SearchStatus::kDone;
+  result_.evaluations = (searched ? search_.evaluations() : 0) + rotation_work_;
+  if (!searched || search_.best_index() < 0) {
     result_.status = RecognitionStatus::kNoPlaces;
     return;
   }
-  // Best first; ties keep the earlier place (stable order of teaching).
+  for (int i = 0; i < static_cast<int>(stored_.size()); ++i)
+    ranking_.push_back(PlaceScore{i, search_.lattice_score(i)});
+  // Best first; ties keep teaching order.
   std::stable_sort(ranking_.begin(), ranking_.end(),
                    [](const PlaceScore& a, const PlaceScore& b) { return a.score > b.score; });
-  const PlaceScore& best = ranking_.front();
-  const core::Place& p = map_->place(best.place);
-  const double res = p.grid.resolution();
-  result_.place = best.place;
+
+  const match::MatchResult& best = search_.best();
+  const core::Place& p = map_->place(search_.best_index());
+  result_.place = search_.best_index();
   result_.room = p.room;
-  result_.pose_in_place = match::to_pose(best.transform, res);
+  result_.pose_in_place = match::to_pose(best.transform, p.grid.resolution());
   result_.pose_in_room = p.pose_in_room * result_.pose_in_place;
   result_.score = best.score;
-  const int next_place = ranking_.size() > 1 ? ranking_[1].score : 0;
-  const int place_margin = best.score - next_place;
-  result_.margin = std::min(place_margin, best.within_margin);
-  result_.runner_up_score = best.score - result_.margin;
+  result_.place_margin = stored_.size() > 1 ? search_.place_margin() : best.score;
+  result_.pose_margin = best.has_runner_up ? best.margin : best.score;
+  result_.margin = std::min(result_.place_margin, result_.pose_margin);
 
-  // Agreement: of the recognition grid's known cells, how many land on the same known state.
+  // Agreement: of the recognition grid's known cells, the share that land on the same state.
   const int agree = match::reference_score(*rec_, p.grid, best.transform, match::Metric::kKnownOnly);
   const int known = rec_->cell_count() - rec_->count(grid::CellState::kUnknown);
   result_.agreement = known > 0 ? static_cast<double>(agree) / known : 0.0;

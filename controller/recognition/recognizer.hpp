@@ -12,8 +12,7 @@
 #include <vector>
 
 #include "controller/core/world_map.hpp"
-#include "controller/match/global_search.hpp"
-#include "controller/match/hill_climb.hpp"
+#include "controller/match/multi_grid_search.hpp"
 #include "controller/match/rotated_grid_set.hpp"
 
 namespace magellan::controller::recognition {
@@ -35,8 +34,8 @@ const char* to_string(RecognitionStatus s);
 struct RecognizerOptions {
   Matcher matcher = Matcher::kFast;
   match::RotatedGridSetOptions rotations;  // angles precomputed for the fast matcher
-  match::GlobalSearchOptions global;       // translation window, runner-up rule, refinement
-  match::HillClimbOptions paper = paper_hill_climb_defaults();  // the paper matcher
+  // Per-grid window, runner-up rule and refinement (search), and the paper's climb (paper).
+  match::MultiGridSearchOptions search;
   // Known recognition cells that must agree with the stored grid at the best transform
   // (fraction of the recognition grid's known cells) for the answer not to be "unknown".
   double min_agreement = 0.55;
@@ -44,16 +43,14 @@ struct RecognizerOptions {
   // pose of the same place, below which the answer is "ambiguous" (cells).
   int min_margin = 25;
 
-  static match::HillClimbOptions paper_hill_climb_defaults();
   void validate() const;  // throws std::invalid_argument
 };
 
 struct PlaceScore {
   int place = -1;
-  int score = 0;                // final (refined) score against that place
-  int within_margin = 0;        // lead over a distinct pose of the same place
-  match::CellTransform transform;
-  std::int64_t evaluations = 0;
+  // Lattice score against that place when it is one of the two best (fast matcher), or the
+  // climb's score (paper matcher); -1 when it was only shown not to be among the two best.
+  int score = -1;
 };
 
 struct RecognitionResult {
@@ -62,9 +59,10 @@ struct RecognitionResult {
   int room = -1;                // its room
   hal::Pose2 pose_in_place;     // the robot (recognition grid origin) in the place grid frame
   hal::Pose2 pose_in_room;      // the same in the room frame
-  int score = 0;
-  int runner_up_score = 0;      // the next best place (or distinct pose, whichever is closer)
-  int margin = 0;
+  int score = 0;               // refined score against the best place
+  int place_margin = 0;        // best place's lattice score minus the next place's
+  int pose_margin = 0;         // best pose's lead over a distinct heading in the same place
+  int margin = 0;              // the smaller of the two: how clear the answer is
   double agreement = 0.0;       // fraction of the recognition grid's known cells that agree
   std::int64_t evaluations = 0; // all places, all kinds
 };
@@ -88,23 +86,18 @@ class Recognizer {
   const RecognizerOptions& options() const { return options_; }
 
  private:
-  void start_place();
-  void finish_place(const match::MatchResult& r);
   void finish();
 
   RecognizerOptions options_;
   match::RotatedGridSet rotated_;
-  match::GlobalSearch global_;
-  match::HillClimb paper_;
+  match::MultiGridSearch search_;
+  std::vector<const match::PooledGrid*> stored_;
   std::vector<PlaceScore> ranking_;
   const grid::EvidenceGrid* rec_ = nullptr;
   const core::WorldMap* map_ = nullptr;
-  double heading_prior_ = 0.0;
-  int place_ = 0;  // place being matched
-  bool place_started_ = false;
   bool rotating_ = false;
   match::SearchStatus status_ = match::SearchStatus::kIdle;
-  std::int64_t evaluations_ = 0;
+  std::int64_t rotation_work_ = 0;
   RecognitionResult result_;
 };
 

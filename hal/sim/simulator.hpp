@@ -95,6 +95,7 @@ class Simulator final : public hal::RobotBackend {
   // Ground truth.
   const Truth& truth() const { return truth_; }
   const World& world() const { return world_; }
+  // Where the people are now; empty while they are switched off.
   const std::vector<PersonState>& people() const { return people_state_; }
   const SimStats& stats() const { return stats_; }
   // Encoder (odometry) pose the robot reports, for error reports.

@@ -163,7 +163,7 @@ TEST_CASE("identical inputs give identical controller state", "[integration]") {
     Controller ctl(sim.config(), ControllerOptions{});
     // A sweep makes the state depend on what the sensors saw, not only on the commands.
     Command pose = set_pose(sim.world().start);
-    pose.name = sim.world().rooms.front().name;
+    pose.name = controller::core::Name(sim.world().rooms.front().name);
     ctl.submit(pose);
     Command sweep;
     sweep.type = CommandType::kAddRoomViewpoint;

@@ -128,7 +128,12 @@ TEST_CASE("a flipped b-tree page is reported, never crashes", "[integration]") {
     test::write_bytes(path, bad);
     INFO("page " << page + 1);
     CHECK(check_names_file(path));
-    read_all_fails(path);  // may or may not touch the page; must not crash
+    // Opening runs quick_check, so the damage is refused before anything is read, and a
+    // refused file is not written to.
+    CHECK(read_all_fails(path));
+    CHECK_THROWS_WITH(Database(path, OpenMode::kReadWrite),
+                      Catch::StartsWith(path + ": ") && Catch::Contains("quick_check"));
+    CHECK(test::read_bytes(path) == bad);
   }
   CHECK(pages > 10);
 }

@@ -87,7 +87,7 @@ struct KillStats {
   std::int64_t reported = 0;          // highest transaction the writer reported committed
   std::int64_t verified = 0;          // groups whose full contents were compared
   int committed_unreported = 0;       // kills between a commit and its report
-  int cycles_without_commit = 0;      // kills during start-up or the first transaction
+  int cycles_without_commit = 0;      // kills before a start reported any commit
 };
 
 // Checks the database after a kill against everything reported so far.
@@ -162,14 +162,22 @@ KillStats run_kill_cycles(int cycles, std::uint64_t seed, int max_delay_us) {
       writer(path, fds[1]);
     }
     ::close(fds[1]);
+    // The kill comes after 0, 1 or 2 reported commits and a random delay, so it lands in the
+    // writer's start-up as well as anywhere in later transactions, however fast the build.
+    const auto wait_commits = static_cast<std::size_t>(rng.below(3));
     const auto delay_us = static_cast<long>(rng.below(static_cast<std::uint64_t>(max_delay_us)));
+    std::string out;
+    char buf[4096];
+    while (static_cast<std::size_t>(std::count(out.begin(), out.end(), '\n')) < wait_commits) {
+      const ssize_t n = ::read(fds[0], buf, sizeof buf);
+      if (n <= 0) break;  // the writer died on its own: reported below
+      out.append(buf, static_cast<std::size_t>(n));
+    }
     timespec ts{delay_us / 1000000, (delay_us % 1000000) * 1000};
     ::nanosleep(&ts, nullptr);
     ::kill(pid, SIGKILL);
     int status = 0;
     REQUIRE(::waitpid(pid, &status, 0) == pid);
-    std::string out;
-    char buf[4096];
     for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
     ::close(fds[0]);
     INFO("cycle " << cycle << ", delay " << delay_us << " us, writer said: " << out);
@@ -197,12 +205,12 @@ void print(const char* name, const KillStats& s) {
   std::cout << name << ": " << s.cycles << " kill cycles, " << s.reported
             << " transactions reported committed, " << s.verified << " found, "
             << s.committed_unreported << " committed but killed before reporting, "
-            << s.cycles_without_commit << " kills before the first commit of a start\n";
+            << s.cycles_without_commit << " kills before a start reported its first commit\n";
 }
 
 TEST_CASE("a writer killed 200 times loses no committed transaction and leaves none in part",
           "[integration]") {
-  const KillStats s = run_kill_cycles(200, 20240501, 100000);
+  const KillStats s = run_kill_cycles(200, 20240501, 60000);
   print("crash safety", s);
   CHECK(s.cycles == 200);
   CHECK(s.reported > 0);  // the writer made progress between kills
@@ -210,7 +218,7 @@ TEST_CASE("a writer killed 200 times loses no committed transaction and leaves n
 
 TEST_CASE("a writer killed 1000 times loses no committed transaction and leaves none in part",
           "[slow]") {
-  const KillStats s = run_kill_cycles(1000, 19960101, 120000);
+  const KillStats s = run_kill_cycles(1000, 19960101, 100000);
   print("crash safety (slow)", s);
   CHECK(s.cycles == 1000);
   CHECK(s.reported > 0);
