@@ -3,6 +3,4 @@ file(GLOB storage_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(storage_sources)
   add_library(magellan_storage STATIC ${storage_sources})
   target_link_libraries(magellan_storage PUBLIC magellan_controller SQLiteCpp SQLite::SQLite3)
-  # map_files.cpp reads map_server YAML + PGM with the floor-plan parser of hal/sim.
-  target_link_libraries(magellan_storage PRIVATE magellan_sim)
 endif()

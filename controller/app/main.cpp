@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", MAGELLAN_VERSION);
   magellan::app::add_sim_command(app);
+  magellan::app::add_teach_command(app);
   magellan::app::add_recognize_command(app);
   magellan::app::add_db_command(app);
   magellan::app::add_map_command(app);

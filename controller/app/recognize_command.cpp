@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "controller/app/commands.hpp"
+#include "controller/app/map_db.hpp"
 #include "controller/app/report.hpp"
 #include "controller/app/teaching.hpp"
 #include "hal/rng.hpp"
@@ -34,6 +35,7 @@ struct RecognizeArgs {
   std::uint64_t seed = 1;
   double offset_m = 0.5;
   std::string json;
+  std::string db = "magellan.db";
 };
 
 struct Trial {
@@ -139,9 +141,15 @@ void run_recognize(const RecognizeArgs& a) {
   Host host(simulator, ctl);
 
   TeachReport taught;
-  {
-    Progress progress("teaching " + world.name, 1);
-    taught = teach_world(simulator, ctl, host, [&](int d, int t) { progress.update(d * 1000 / t); });
+  if (load_taught_map(a.db, world, ctl)) {
+    taught.rooms = ctl.map().room_count();
+    taught.places = ctl.map().place_count();
+    std::cout << "loaded the taught map from " << a.db << '\n';
+  } else {
+    Progress progress("teaching " + world.name, 1000);
+    taught = teach_world(simulator, ctl, host, [&](int d, int t) {
+      progress.update(static_cast<std::uint64_t>(d * 1000 / t));
+    });
   }
 
   hal::Rng rng(a.seed ^ 0x5EC0A11EDull);
@@ -212,6 +220,9 @@ void add_recognize_command(CLI::App& app) {
   cmd->add_option("--offset", args->offset_m, "Largest distance of a trial pose from the place centre, m")
       ->capture_default_str()->check(CLI::Range(0.0, 3.0));
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
+  cmd->add_option("--db", args->db,
+                  "Load the taught map from this database when it exists (else teach in memory)")
+      ->capture_default_str();
   cmd->callback([args] { run_recognize(*args); });
 }
 

@@ -9,44 +9,15 @@
 #include <vector>
 
 #include "hal/geometry.hpp"
+#include "hal/map_server.hpp"
 
 namespace magellan::sim {
 
-// The keys of a map_server YAML file that a floor plan uses.
-struct MapYaml {
-  std::string image;              // PGM path as written (relative to the YAML's folder)
-  int image_line = 0;             // line of the image key, for messages
-  double resolution_m = 0.0;      // edge of one pixel, m
-  hal::Pose2 origin;              // pose of the lower-left pixel's outer corner, map frame
-  bool negate = false;            // true: white is occupied
-  double occupied_thresh = 0.65;  // occupancy above this is a wall
-  double free_thresh = 0.196;     // occupancy below this is free (kept for completeness)
-};
-
-// Reads the few map_server keys (image, resolution, origin, negate, occupied_thresh,
-// free_thresh, mode) from a line-oriented YAML subset. Throws hal::ConfigError (file:line).
-MapYaml parse_map_yaml(std::string_view text, const std::string& source);
-
-// A greyscale image; row 0 is the top row, as in the file.
-struct PgmImage {
-  int width = 0;
-  int height = 0;
-  int maxval = 0;                      // 1..65535; samples are 0..maxval
-  std::vector<std::uint16_t> pixels;   // row-major, width * height samples
-
-  std::uint16_t at(int column, int row) const {
-    return pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
-                  static_cast<std::size_t>(column)];
-  }
-};
-
-// Parses binary (P5) or ASCII (P2) PGM, with comments, 8- or 16-bit samples. Throws
-// hal::ConfigError naming the file and the fault (bad magic, bad header, truncated data).
-PgmImage parse_pgm(std::string_view bytes, const std::string& source);
-
-// Occupied cells per the map_server convention: p = (maxval - v) / maxval (v / maxval when
-// negated), occupied when p > occupied_thresh. Row-major like the image (row 0 on top).
-std::vector<std::uint8_t> occupied_cells(const PgmImage& image, const MapYaml& yaml);
+using hal::MapYaml;
+using hal::occupied_cells;
+using hal::parse_map_yaml;
+using hal::parse_pgm;
+using hal::PgmImage;
 
 // The boundary between occupied and non-occupied cells (outside the image counts as not
 // occupied) as maximal straight axis-aligned runs, in the map frame (yaml.origin applied).

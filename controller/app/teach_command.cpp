@@ -1,0 +1,83 @@
+// `magellan teach`: builds every room grid from the world's mapping viewpoints and a place grid
+// at every place (paper 3.1), then stores the map, its room transforms and its links.
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "controller/app/commands.hpp"
+#include "controller/app/map_db.hpp"
+#include "controller/app/report.hpp"
+#include "controller/app/teaching.hpp"
+
+namespace magellan::app {
+
+namespace {
+
+struct TeachArgs {
+  std::string world = "ncarai";
+  std::string db = "magellan.db";
+  bool replace = false;
+  std::string people = "on";
+  std::uint64_t seed = 1;
+};
+
+std::string cell_counts(const controller::grid::EvidenceGrid& g) {
+  using controller::grid::CellState;
+  return std::to_string(g.count(CellState::kOccupied)) + " / " + std::to_string(g.count(CellState::kFree)) +
+         " / " + std::to_string(g.count(CellState::kUnknown));
+}
+
+void run_teach(const TeachArgs& a) {
+  if (!a.replace && has_taught_map(a.db))
+    throw std::runtime_error(a.db + ": already holds a taught map; pass --replace to overwrite it");
+  sim::World world = sim::load_world(a.world);
+  const hal::RobotConfig robot = hal::default_robot_config();
+  sim::Simulator simulator(world, robot, sim::default_sim_config(), a.seed);
+  simulator.set_people_enabled(a.people == "on");
+  controller::core::Controller ctl(robot, controller::core::ControllerOptions{});
+  Host host(simulator, ctl);
+  TeachReport rep;
+  {
+    Progress progress("teaching " + world.name, 1000);
+    rep = teach_world(simulator, ctl, host, [&](int d, int t) { progress.update(static_cast<std::uint64_t>(d * 1000 / t)); });
+  }
+  const controller::core::WorldMap& map = ctl.map();
+  std::cout << "magellan teach: world " << world.name << ", people " << a.people << ", seed " << a.seed
+            << "\n\n";
+  Table rooms({"room", "viewpoints", "occupied / free / unknown cells"});
+  for (int i = 0; i < map.room_count(); ++i)
+    rooms.row({std::string(map.room(i).name.view()), std::to_string(map.room(i).viewpoints),
+               cell_counts(map.room(i).grid)});
+  std::cout << rooms.render() << '\n';
+  Table places({"place", "room", "x m", "y m", "heading deg", "occupied / free / unknown cells"});
+  for (int i = 0; i < map.place_count(); ++i) {
+    const auto& p = map.place(i);
+    places.row({std::string(p.name.view()), std::string(map.room(p.room).name.view()), fixed(p.pose_in_room.x, 3),
+                fixed(p.pose_in_room.y, 3), fixed(hal::rad_to_deg(p.pose_in_room.theta), 1), cell_counts(p.grid)});
+  }
+  std::cout << places.render() << '\n';
+  std::cout << rep.links << " directed links, " << rep.transforms << " room transforms; "
+            << fixed(rep.sweep_seconds_mean, 1) << " s simulated per sweep, "
+            << fixed(rep.simulated_seconds, 0) << " s in all\n";
+  save_taught_map(a.db, a.replace, world, a.seed, "teach --world " + a.world + " --people " + a.people, ctl);
+  std::cout << "wrote " << a.db << '\n';
+}
+
+}  // namespace
+
+void add_teach_command(CLI::App& app) {
+  auto args = std::make_shared<TeachArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "teach",
+      "Teach a world: sweep at every mapping viewpoint into its room grid and at every place\n"
+      "into a place grid, then store rooms, places, room transforms and links in the database.");
+  cmd->add_option("--world", args->world, "World file, or a built-in world: ncarai, stanford")->capture_default_str();
+  cmd->add_option("--db", args->db, "Database to write")->capture_default_str();
+  cmd->add_flag("--replace", args->replace, "Overwrite a map already in the database");
+  cmd->add_option("--people", args->people, "People walking through while teaching")
+      ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--seed", args->seed, "Seed of the simulator")->capture_default_str();
+  cmd->callback([args] { run_teach(*args); });
+}
+
+}  // namespace magellan::app

@@ -1,0 +1,96 @@
+#include "storage/controller_map.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace magellan::storage {
+
+namespace cg = controller::grid;
+namespace cc = controller::core;
+
+GridRecord to_record(const cg::EvidenceGrid& grid, const char* kind, const hal::Pose2& origin) {
+  GridRecord r;
+  r.kind = kind;
+  r.width = grid.width();
+  r.height = grid.height();
+  r.resolution_m = grid.resolution();
+  r.origin = origin;
+  r.prior = cg::probability_from_log_odds(grid.prior());
+  r.cells.assign(grid.data(), grid.data() + grid.cell_count());
+  return r;
+}
+
+void load_grid(const GridRecord& r, cg::EvidenceGrid& grid, const std::string& what) {
+  if (r.width != grid.width() || r.height != grid.height() ||
+      std::abs(r.resolution_m - grid.resolution()) > 1e-9)
+    throw std::invalid_argument(what + ": stored grid is " + std::to_string(r.width) + " x " +
+                                std::to_string(r.height) + " cells at " +
+                                std::to_string(r.resolution_m) + " m; the controller uses " +
+                                std::to_string(grid.width()) + " x " + std::to_string(grid.height()) +
+                                " at " + std::to_string(grid.resolution()) + " m");
+  if (r.cells.size() != static_cast<std::size_t>(grid.cell_count()))
+    throw std::invalid_argument(what + ": stored grid has the wrong number of cells");
+  for (int y = 0; y < r.height; ++y)
+    for (int x = 0; x < r.width; ++x) grid.set_log_odds(x, y, r.cells[static_cast<std::size_t>(y * r.width + x)]);
+}
+
+MapRecord to_record(const cc::WorldMap& map) {
+  MapRecord m;
+  for (int i = 0; i < map.room_count(); ++i) {
+    const cc::Room& room = map.room(i);
+    m.rooms.push_back(RoomRecord{std::string(room.name.view()), "", to_record(room.grid, "room", {})});
+  }
+  for (int i = 0; i < map.place_count(); ++i) {
+    const cc::Place& p = map.place(i);
+    m.places.push_back(PlaceRecord{std::string(p.name.view()), std::string(map.room(p.room).name.view()),
+                                   p.pose_in_room, to_record(p.grid, "place", p.pose_in_room)});
+  }
+  for (int a = 0; a < map.room_count(); ++a)
+    for (int b = a + 1; b < map.room_count(); ++b)
+      if (const auto t = map.room_transform(a, b))
+        // The controller keeps the map a -> b of coordinates; storage keeps the pose of b's
+        // frame in a's frame, which maps b coordinates into a: the inverse.
+        m.transforms.push_back(RoomTransform{std::string(map.room(a).name.view()),
+                                             std::string(map.room(b).name.view()), t->inverse()});
+  return m;
+}
+
+std::vector<LinkRecord> links_of(const cc::WorldMap& map) {
+  std::vector<LinkRecord> out;
+  for (int i = 0; i < map.link_count(); ++i) {
+    const cc::Link& l = map.link(i);
+    out.push_back(LinkRecord{std::string(map.place(l.from).name.view()),
+                             std::string(map.place(l.to).name.view()), l.confidence, l.successes,
+                             l.failures});
+  }
+  return out;
+}
+
+void load_map(const MapRecord& m, const std::vector<LinkRecord>& links, cc::WorldMap& map) {
+  const char* why = nullptr;
+  auto need = [&](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument(what + ": " + (why ? why : "refused"));
+  };
+  for (const RoomRecord& r : m.rooms) {
+    const int i = map.add_room(r.name, &why);
+    need(i >= 0, "room '" + r.name + "'");
+    load_grid(r.grid, map.room(i).grid, "room '" + r.name + "'");
+  }
+  for (const PlaceRecord& p : m.places) {
+    const int i = map.add_place(p.name, map.find_room(p.room), p.pose_in_room, &why);
+    need(i >= 0, "place '" + p.name + "'");
+    load_grid(p.grid, map.place(i).grid, "place '" + p.name + "'");
+    map.place_grid_changed(i);
+  }
+  for (const RoomTransform& t : m.transforms)
+    need(map.set_room_transform(map.find_room(t.from), map.find_room(t.to), t.from_to.inverse(), &why),
+         "transform " + t.from + " -> " + t.to);
+  for (const LinkRecord& l : links) {
+    const int i = map.add_link(map.find_place(l.from), map.find_place(l.to), l.confidence, &why);
+    need(i >= 0, "link " + l.from + " -> " + l.to);
+    map.link(i).successes = l.successes;
+    map.link(i).failures = l.failures;
+  }
+}
+
+}  // namespace magellan::storage
