@@ -158,7 +158,7 @@ void run_recognize(const RecognizeArgs& a) {
   for (int i = 0; i < a.trials; ++i) {
     const sim::Place& place = world.places[rng.below(world.places.size())];
     const hal::Pose2 truth = trial_pose(world, place, a.offset_m, global, rng);
-    simulator.place_robot(truth, truth.theta);
+    put_down(simulator, truth);
 
     Command c;
     c.type = CommandType::kRecognize;

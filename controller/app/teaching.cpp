@@ -19,6 +19,11 @@ bool run_until(Host& host, const std::function<bool()>& pred, int max_ticks,
   return pred();
 }
 
+void put_down(sim::Simulator& sim, const hal::Pose2& p) {
+  const double turret_on_base = hal::wrap_angle(sim.truth().turret_rad - sim.truth().pose.theta);
+  sim.place_robot(p, hal::wrap_angle(p.theta + turret_on_base));
+}
+
 hal::Pose2 to_room_frame(const sim::World& world, const std::string& room, const hal::Pose2& p) {
   const sim::Room* r = world.find_room(room);
   if (!r) throw std::runtime_error("unknown room '" + room + "'");
@@ -32,7 +37,7 @@ namespace {
 double sweep_at(sim::Simulator& sim, controller::core::Controller& ctl, Host& host,
                 const std::string& room, const hal::Pose2& world_pose, Command sweep,
                 EventType done_event) {
-  sim.place_robot(world_pose, world_pose.theta);
+  put_down(sim, world_pose);
   Command set;
   set.type = CommandType::kSetPose;
   set.pose = to_room_frame(sim.world(), room, world_pose);

@@ -28,6 +28,10 @@ struct TeachReport {
 bool run_until(Host& host, const std::function<bool()>& pred, int max_ticks,
                const Host::EventSink& sink);
 
+// Picks the robot up and sets it down at a world pose, as an operator would: the turret keeps
+// its angle relative to the base (the encoders keep counting from where they were).
+void put_down(sim::Simulator& sim, const hal::Pose2& world_pose);
+
 // A world pose expressed in its room's frame.
 hal::Pose2 to_room_frame(const sim::World& world, const std::string& room, const hal::Pose2& world_pose);
 

@@ -24,7 +24,7 @@ sim::Simulator make_sim(const char* world, std::uint64_t seed) {
 
 // Puts the robot down near a place and runs one recognition; returns the kRecognized event.
 Event recognize_at(sim::Simulator& sim, Controller& ctl, app::Host& host, const hal::Pose2& truth) {
-  sim.place_robot(truth, truth.theta);
+  app::put_down(sim, truth);
   Command c;
   c.type = CommandType::kRecognize;
   c.id = 99;
