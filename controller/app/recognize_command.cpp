@@ -89,9 +89,14 @@ void report(const RecognizeArgs& a, const sim::World& world, const TeachReport& 
   const int n = static_cast<int>(trials.size());
   std::cout << "magellan recognize: world " << world.name << ", mode " << a.mode << ", matcher "
             << a.matcher << ", people " << a.people << ", seed " << a.seed << "\n"
-            << "taught " << taught.rooms << " rooms from " << taught.viewpoints << " viewpoints and "
-            << taught.places << " places (" << fixed(taught.sweep_seconds_mean, 1)
-            << " s simulated per sweep)\n\n";
+            << (taught.viewpoints > 0
+                    ? "taught " + std::to_string(taught.rooms) + " rooms from " +
+                          std::to_string(taught.viewpoints) + " viewpoints and " +
+                          std::to_string(taught.places) + " places (" +
+                          fixed(taught.sweep_seconds_mean, 1) + " s simulated per sweep)"
+                    : "map of " + std::to_string(taught.rooms) + " rooms and " +
+                          std::to_string(taught.places) + " places loaded from " + a.db)
+            << "\n\n";
   Table t({"figure", "median", "p95", "max"});
   t.row({"translation error (right place), m", fixed(st.median, 3), fixed(st.p95, 3), fixed(st.max, 3)});
   t.row({"translation error (right place), in", fixed(st.median * kInchesPerMetre, 1),
@@ -185,7 +190,8 @@ void run_recognize(const RecognizeArgs& a) {
     t.sweep_s = ctl.snapshot().sweep_ticks * robot.period_s();
     t.evaluations = static_cast<double>(ctl.snapshot().last_recognition.evaluations);
     t.status = static_cast<RecognitionStatus>(result.status);
-    const sim::Place* got = result.place >= 0 ? &world.places[static_cast<std::size_t>(result.place)] : nullptr;
+    // By name: a map loaded from the database lists its places in another order.
+    const sim::Place* got = result.place >= 0 ? world.find_place(result.name.view()) : nullptr;
     t.right_place = got && got->name == place.name;
     if (got) {
       const hal::Pose2 truth_room = to_room_frame(world, got->room, simulator.truth().pose);
