@@ -51,6 +51,62 @@ bool load_taught_map(const std::string& db_path, const sim::World& world,
   return true;
 }
 
+struct TeachingWriter::Impl {
+  storage::Database db;
+  storage::MapStore maps{db};
+  Impl(const std::string& path) : db(path, storage::OpenMode::kReadWrite) {}
+};
+
+TeachingWriter::TeachingWriter(const std::string& db_path, bool replace, const sim::World& world,
+                               std::uint64_t seed, const std::string& options)
+    : impl_(std::make_unique<Impl>(db_path)) {
+  if (impl_->maps.has_map() && !replace)
+    throw std::runtime_error(db_path + ": already holds a taught map; pass --replace to overwrite it");
+  storage::Batch batch(impl_->db);
+  storage::RunStore(impl_->db).start_run(
+      storage::RunRecord{0, utc_now(), world.name, seed, MAGELLAN_VERSION, options});
+  if (replace) impl_->maps.replace_all(storage::MapRecord{});
+  batch.commit();
+}
+
+TeachingWriter::~TeachingWriter() = default;
+
+void TeachingWriter::on_event(const controller::core::Event& e,
+                              const controller::core::Controller& ctl) {
+  using controller::core::EventType;
+  const controller::core::WorldMap& map = ctl.map();
+  if (e.type == EventType::kViewpointAdded && e.room >= 0) {
+    const auto& room = map.room(e.room);
+    storage::Batch batch(impl_->db);
+    impl_->maps.write_room(storage::RoomRecord{std::string(room.name.view()), "",
+                                               storage::to_record(room.grid, "room", {})});
+    batch.commit();
+  } else if (e.type == EventType::kPlaceTaught && e.place >= 0) {
+    const auto& p = map.place(e.place);
+    storage::Batch batch(impl_->db);
+    const auto& room = map.room(p.room);
+    if (!impl_->maps.read_room(std::string(room.name.view())))  // a room with no viewpoint yet
+      impl_->maps.write_room(storage::RoomRecord{std::string(room.name.view()), "",
+                                                 storage::to_record(room.grid, "room", {})});
+    impl_->maps.write_place(storage::PlaceRecord{std::string(p.name.view()),
+                                                 std::string(map.room(p.room).name.view()),
+                                                 p.pose_in_room,
+                                                 storage::to_record(p.grid, "place", p.pose_in_room)});
+    batch.commit();
+  }
+}
+
+void TeachingWriter::finish(const controller::core::Controller& ctl) {
+  storage::Batch batch(impl_->db);
+  const storage::MapRecord m = storage::to_record(ctl.map());
+  for (const auto& r : m.rooms) impl_->maps.write_room(r);
+  for (const auto& p : m.places) impl_->maps.write_place(p);
+  for (const auto& t : m.transforms) impl_->maps.write_transform(t);
+  storage::NetworkStore net(impl_->db);
+  for (const storage::LinkRecord& l : storage::links_of(ctl.map())) net.upsert_link(l);
+  batch.commit();
+}
+
 void save_taught_map(const std::string& db_path, bool replace, const sim::World& world,
                      std::uint64_t seed, const std::string& options,
                      const controller::core::Controller& ctl) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "controller/core/controller.hpp"
@@ -22,6 +23,28 @@ bool load_taught_map(const std::string& db_path, const sim::World& world,
 
 // True when db_path exists and holds a taught map.
 bool has_taught_map(const std::string& db_path);
+
+// Persists teaching as it happens: each room grid after the sweep that added to it, each
+// place when it is taught, one transaction per event batch; the room transforms and links
+// when teaching ends. A crash loses at most the sweep in progress.
+class TeachingWriter {
+ public:
+  // Opens (creating) db_path; refuses a stored map unless replace, which clears it first.
+  TeachingWriter(const std::string& db_path, bool replace, const sim::World& world,
+                 std::uint64_t seed, const std::string& options);
+  ~TeachingWriter();
+  TeachingWriter(const TeachingWriter&) = delete;
+  TeachingWriter& operator=(const TeachingWriter&) = delete;
+
+  // Takes one event the controller emitted (call after the tick that emitted it).
+  void on_event(const controller::core::Event& e, const controller::core::Controller& ctl);
+  // Writes transforms and links, and rewrites every grid as it ended.
+  void finish(const controller::core::Controller& ctl);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Writes the controller's taught map (rooms, places, transforms, links) to db_path in one
 // transaction, with a run record. Refuses to overwrite a stored map unless replace.

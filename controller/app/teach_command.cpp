@@ -36,11 +36,17 @@ void run_teach(const TeachArgs& a) {
   simulator.set_people_enabled(a.people == "on");
   controller::core::Controller ctl(robot, controller::core::ControllerOptions{});
   Host host(simulator, ctl);
+  TeachingWriter writer(a.db, a.replace, world, a.seed,
+                        "teach --world " + a.world + " --people " + a.people);
   TeachReport rep;
   {
     Progress progress("teaching " + world.name, 1000);
-    rep = teach_world(simulator, ctl, host, [&](int d, int t) { progress.update(static_cast<std::uint64_t>(d * 1000 / t)); });
+    rep = teach_world(
+        simulator, ctl, host,
+        [&](int d, int t) { progress.update(static_cast<std::uint64_t>(d * 1000 / t)); },
+        [&](const controller::core::Event& e) { writer.on_event(e, ctl); });
   }
+  writer.finish(ctl);
   const controller::core::WorldMap& map = ctl.map();
   std::cout << "magellan teach: world " << world.name << ", people " << a.people << ", seed " << a.seed
             << "\n\n";
@@ -59,7 +65,6 @@ void run_teach(const TeachArgs& a) {
   std::cout << rep.links << " directed links, " << rep.transforms << " room transforms; "
             << fixed(rep.sweep_seconds_mean, 1) << " s simulated per sweep, "
             << fixed(rep.simulated_seconds, 0) << " s in all\n";
-  save_taught_map(a.db, a.replace, world, a.seed, "teach --world " + a.world + " --people " + a.people, ctl);
   std::cout << "wrote " << a.db << '\n';
 }
 

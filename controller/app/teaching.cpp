@@ -36,7 +36,7 @@ namespace {
 // runs one sweep command; returns the simulated seconds the sweep took.
 double sweep_at(sim::Simulator& sim, controller::core::Controller& ctl, Host& host,
                 const std::string& room, const hal::Pose2& world_pose, Command sweep,
-                EventType done_event) {
+                EventType done_event, const Host::EventSink& on_event) {
   put_down(sim, world_pose);
   Command set;
   set.type = CommandType::kSetPose;
@@ -51,6 +51,7 @@ double sweep_at(sim::Simulator& sim, controller::core::Controller& ctl, Host& ho
     if (e.type == done_event) done = true;
     if (e.type == EventType::kSweepFailed) failure = "the sweep did not complete";
     if (e.type == EventType::kCommandRejected) failure = std::string(e.name.view());
+    if (on_event) on_event(e);
   });
   if (!done)
     throw std::runtime_error("teaching in room '" + room + "' failed: " +
@@ -61,7 +62,8 @@ double sweep_at(sim::Simulator& sim, controller::core::Controller& ctl, Host& ho
 }  // namespace
 
 TeachReport teach_world(sim::Simulator& sim, controller::core::Controller& ctl, Host& host,
-                        const std::function<void(int, int)>& progress) {
+                        const std::function<void(int, int)>& progress,
+                        const Host::EventSink& on_event) {
   const sim::World& w = sim.world();
   TeachReport rep;
   const std::uint64_t start_us = sim.now_us();
@@ -73,7 +75,7 @@ TeachReport teach_world(sim::Simulator& sim, controller::core::Controller& ctl, 
     Command c;
     c.type = CommandType::kAddRoomViewpoint;
     c.name = Name(vp.room);
-    sweep_s += sweep_at(sim, ctl, host, vp.room, vp.pose, c, EventType::kViewpointAdded);
+    sweep_s += sweep_at(sim, ctl, host, vp.room, vp.pose, c, EventType::kViewpointAdded, on_event);
     ++rep.viewpoints;
     if (progress) progress(++done, total);
   }
@@ -82,7 +84,7 @@ TeachReport teach_world(sim::Simulator& sim, controller::core::Controller& ctl, 
     c.type = CommandType::kTeachPlace;
     c.name = Name(p.name);
     c.room = Name(p.room);
-    sweep_s += sweep_at(sim, ctl, host, p.room, p.pose, c, EventType::kPlaceTaught);
+    sweep_s += sweep_at(sim, ctl, host, p.room, p.pose, c, EventType::kPlaceTaught, on_event);
     ++rep.places;
     if (progress) progress(++done, total);
   }

@@ -35,9 +35,12 @@ void put_down(sim::Simulator& sim, const hal::Pose2& world_pose);
 // A world pose expressed in its room's frame.
 hal::Pose2 to_room_frame(const sim::World& world, const std::string& room, const hal::Pose2& world_pose);
 
-// Teaches every room viewpoint, every place, the room transforms and the links. Throws
-// std::runtime_error when the controller refuses or a sweep fails.
+// Teaches every room viewpoint, every place, the room transforms and the links. Every event
+// the controller emits meanwhile goes to on_event (after its tick), so a host can persist what
+// was taught as it happens. Throws std::runtime_error when the controller refuses or a sweep
+// fails.
 TeachReport teach_world(sim::Simulator& sim, controller::core::Controller& ctl, Host& host,
-                        const std::function<void(int done, int total)>& progress);
+                        const std::function<void(int done, int total)>& progress,
+                        const Host::EventSink& on_event = nullptr);
 
 }  // namespace magellan::app

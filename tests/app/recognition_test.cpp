@@ -105,12 +105,23 @@ TEST_CASE("a map loaded from the database recognizes exactly as the map taught i
   std::filesystem::remove(db);
   const hal::Pose2 offset{0.25, 0.3, hal::deg_to_rad(-75)};
 
-  // A: teach in memory, store, recognize at each place.
+  // A: teach, storing each grid as its event comes, then recognize at each place.
   auto sim_a = make_sim("ncarai", 11);
   Controller a(sim_a.config(), ControllerOptions{});
   app::Host host_a(sim_a, a);
-  app::teach_world(sim_a, a, host_a, nullptr);
-  app::save_taught_map(db, false, sim_a.world(), 11, "test", a);
+  {
+    app::TeachingWriter writer(db, false, sim_a.world(), 11, "test");
+    int persisted = 0;
+    app::teach_world(sim_a, a, host_a, nullptr, [&](const Event& e) {
+      writer.on_event(e, a);
+      persisted += e.type == EventType::kPlaceTaught;
+      // Each place is in the database as soon as its event has been handled.
+      if (e.type == EventType::kPlaceTaught) CHECK(app::has_taught_map(db));
+    });
+    CHECK(persisted == 6);
+    writer.finish(a);
+  }
+  CHECK_THROWS_WITH(app::TeachingWriter(db, false, sim_a.world(), 11, "test"), Catch::Contains("--replace"));
   CHECK_THROWS_WITH(app::save_taught_map(db, false, sim_a.world(), 11, "test", a),
                     Catch::Contains("--replace"));
   std::vector<Event> in_memory;
