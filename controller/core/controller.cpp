@@ -1,5 +1,6 @@
 #include "controller/core/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hal/rng.hpp"
@@ -27,7 +28,8 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       map_(options.max_rooms, options.max_places, options.max_links, options.grid,
            match::GlobalSearch::required_block(options.recognition.search.search.window_cells)),
       scratch_grid_(options.grid),
-      recognizer_(options.recognition, options.max_places, options.grid.width, options.grid.height) {}
+      recognizer_(options.recognition, options.max_places, options.grid.width, options.grid.height),
+      localizer_(options.localization, options.short_term_grids, options.grid, robot) {}
 
 bool Controller::submit(const Command& command) { return inbox_.push(command); }
 
@@ -54,7 +56,8 @@ void Controller::reject(const Command& c, const char* why) {
   emit(e);
 }
 
-void Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out) {
+void Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
+                             EventType type) {
   // The encoder frame is the pose estimate: redefine the encoders (paper 2.4). The turret
   // keeps its angle relative to the base.
   const OdometryState& o = odometry_.state();
@@ -66,7 +69,10 @@ void Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal::Comm
   out.define_steering_rad = hal::wrap_angle_positive(pose.theta);
   out.define_turret_rad = hal::wrap_angle_positive(turret);
   odometry_.expect_definition(pose, turret);
-  Event e = event(EventType::kPoseDefined, id);
+  // A pose from outside invalidates the short-term grids' origins; a correction moves them.
+  if (type != EventType::kPoseCorrected) localizer_.reset();
+  if (type == EventType::kPoseCorrected) return;
+  Event e = event(type, id);
   e.pose = pose;
   emit(e);
 }
@@ -104,6 +110,7 @@ void Controller::handle(const Command& c, hal::CommandFrame& out) {
         if (!t) return reject(c, "no transform between the rooms");
         define_pose(*t * odometry_.state().pose, c.id, out);
       }
+      if (room != snap_.active_room) localizer_.reset();  // grids belong to the old room
       snap_.active_room = room;
       Event e = event(EventType::kRoomChanged, c.id);
       emit(e);
@@ -138,6 +145,7 @@ void Controller::start_sweep(SweepPurpose purpose, int target, const Command& c)
   sweep_command_ = c;
   sweep_frame_ = odometry_.state().pose;  // place and recognition grids are centred here
   if (purpose != SweepPurpose::kRoomViewpoint) scratch_grid_.clear();
+  localizer_.reset();  // the robot stops; a viewpoint sweep also changes a room grid
   sweep_.start(odometry_.state());
   snap_.activity = Activity::kSweeping;
   snap_.sweep_sets_taken = 0;
@@ -234,6 +242,41 @@ void Controller::step_recognition() {
   applied_pose_ = e.pose;
 }
 
+void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out) {
+  const int room = snap_.active_room;
+  if (room < 0 || map_.room(room).viewpoints == 0) return;  // no room grid to register on
+  localizer_.fuse(odometry_.state(), frame);
+  // One encoder definition per period: a command's definition this tick goes first.
+  if (out.define_position || out.define_angle) return;
+  // Registration is the only job while driving, so it may spend the whole tick budget.
+  if (!localizer_.step(map_.room(room).grid, opt_.job_budget_per_tick)) return;
+  const localization::RegistrationResult& r = localizer_.last();
+  snap_.last_registration = r;
+  if (!r.accepted()) {
+    ++snap_.registrations_rejected;
+    Event e = event(EventType::kRegistrationRejected, 0);
+    e.status = static_cast<int>(r.status);
+    e.score = r.score;
+    e.margin = r.margin;
+    e.value = r.agreement;
+    e.name = Name(localization::to_string(r.status));
+    emit(e);
+    return;
+  }
+  ++snap_.registrations_accepted;
+  const hal::Pose2 before = odometry_.state().pose;
+  const hal::Pose2 correction = localizer_.correction_for(before);
+  const hal::Pose2 after = correction * before;
+  define_pose(after, 0, out, EventType::kPoseCorrected);
+  localizer_.corrected(correction, before);
+  Event e = event(EventType::kPoseCorrected, 0);
+  e.pose = after;
+  e.score = r.score;
+  e.margin = r.margin;
+  e.value = std::hypot(after.x - before.x, after.y - before.y);
+  emit(e);
+}
+
 hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   hal::CommandFrame out;
   out.timestamp_us = frame.timestamp_us;
@@ -274,6 +317,12 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
         emit(event(EventType::kBumped, goal_command_id_));
         break;
     }
+    step_localization(frame, out);
+    // While the base drives, the turret scans for the short-term grids (see LocalizerOptions).
+    const double scan = opt_.localization.turret_scan_radps;
+    if (opt_.localization.enabled && scan != 0.0 && snap_.active_room >= 0 &&
+        motion_.mode() == MotionMode::kDriving)
+      v.turret_radps = std::clamp(scan, -robot_.base.max_turret_radps, robot_.base.max_turret_radps);
   }
   out.translation_mps = v.translation_mps;
   out.steering_radps = v.steering_radps;
@@ -282,6 +331,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   snap_.odometry = odometry_.state();
   snap_.motion = motion_.mode();
   snap_.goal = motion_.goal();
+  snap_.short_term_grids_live = localizer_.live_grids();
   return out;
 }
 
@@ -305,6 +355,7 @@ std::uint64_t Controller::state_hash() const {
   h.add(outbox_.size());
   h.add(map_.state_hash());
   h.add(scratch_grid_.state_hash());
+  h.add(localizer_.state_hash());
   return h.value();
 }
 

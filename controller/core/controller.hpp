@@ -3,7 +3,8 @@
 // events leave through a fixed-capacity outbox; the host drains the outbox after each tick.
 //
 // What it does so far: odometry, go-to-pose, sweeps (paper 3.1), teaching room viewpoints and
-// places, and place recognition as a job sliced across ticks (paper 2.3).
+// places, place recognition as a job sliced across ticks (paper 2.3), and continuous
+// localization with short-term grids while the robot is idle or driving (paper 2.4).
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,7 @@
 #include "controller/core/sweep.hpp"
 #include "controller/core/world_map.hpp"
 #include "controller/grid/sensor_fuser.hpp"
+#include "controller/localization/localizer.hpp"
 #include "controller/recognition/recognizer.hpp"
 #include "hal/frames.hpp"
 #include "hal/robot_config.hpp"
@@ -47,6 +49,11 @@ struct Snapshot {
   std::uint64_t commands_rejected = 0;
   std::uint64_t events_dropped = 0;
   std::uint64_t bumps = 0;
+  // Continuous localization (paper 2.4).
+  std::uint64_t registrations_accepted = 0;
+  std::uint64_t registrations_rejected = 0;
+  int short_term_grids_live = 0;
+  localization::RegistrationResult last_registration;
 };
 
 class Controller {
@@ -74,6 +81,7 @@ class Controller {
   // The grid the last recognition sweep built (valid after a kRecognized event).
   const grid::EvidenceGrid& recognition_grid() const { return scratch_grid_; }
   const recognition::Recognizer& recognizer() const { return recognizer_; }
+  const localization::Localizer& localizer() const { return localizer_; }
   // Hash of everything that determines future behaviour (pose, executive state, map, queues).
   std::uint64_t state_hash() const;
 
@@ -83,7 +91,9 @@ class Controller {
   void step_sweep(const hal::SensorFrame& frame, Velocities* v);
   void finish_sweep();
   void step_recognition();
-  void define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out);
+  void define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
+                   EventType type = EventType::kPoseDefined);
+  void step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out);
   void reject(const Command& c, const char* why);
   void emit(const Event& e);
   Event event(EventType type, std::uint32_t command_id) const;
@@ -99,6 +109,7 @@ class Controller {
   WorldMap map_;
   grid::EvidenceGrid scratch_grid_;  // place being taught, or the recognition grid
   recognition::Recognizer recognizer_;
+  localization::Localizer localizer_;
 
   std::uint32_t goal_command_id_ = 0;
   SweepPurpose sweep_purpose_ = SweepPurpose::kRecognition;

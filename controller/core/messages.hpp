@@ -42,6 +42,10 @@ enum class EventType : std::uint8_t {
   kRoomChanged,      // room `room` is now active
   kSweepFailed,      // the turret did not complete a sweep
   kCommandRejected,  // a command was malformed or could not be taken (name says why)
+  kPoseCorrected,    // continuous localization redefined the encoders: pose is the corrected
+                     // pose, value the correction at the robot (m), score / margin its match
+  kRegistrationRejected,  // a mature short-term grid gave no correction: status is the
+                          // localization::RegistrationStatus, name says which, score / margin
 };
 
 struct Event {

@@ -24,6 +24,8 @@ void ControllerOptions::validate() const {
     throw std::invalid_argument("controller option grid: width and height must be even");
   sweep.validate();
   recognition.validate();
+  if (const char* e = localization::validate(localization))
+    throw std::invalid_argument(std::string("controller option localization: ") + e);
   check("job_budget_per_tick", job_budget_per_tick, std::int64_t{1}, std::int64_t{1} << 40);
   check("short_term_grids", short_term_grids, 1, 16);
   check("inbox_capacity", inbox_capacity, 1, 4096);

@@ -8,6 +8,7 @@
 #include "controller/core/sweep.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_fuser.hpp"
+#include "controller/localization/localizer.hpp"
 #include "controller/recognition/recognizer.hpp"
 
 namespace magellan::controller::core {
@@ -30,6 +31,8 @@ struct ControllerOptions {
   // Work units (match evaluations, rotated copies) a job may spend in one tick.
   std::int64_t job_budget_per_tick = 60000;
   MotionOptions motion;
+  // Continuous localization: short-term grids, registration, map adaptation (paper 2.4).
+  localization::LocalizerOptions localization;
 
   // Throws std::invalid_argument naming the first field out of range and its limits.
   void validate() const;

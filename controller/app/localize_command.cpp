@@ -1,0 +1,332 @@
+// `magellan localize`: teaches the world, starts the robot at a known pose and drives random
+// waypoints through the rooms for a given distance -- crossing between rooms through their
+// doorways and announcing each room change by name, as navigation does when it traverses a
+// gateway link -- twice from the same seed: with continuous localization (paper 2.4) and
+// with dead reckoning alone. Reports the pose error against the simulated truth in the
+// active room's frame.
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "controller/app/commands.hpp"
+#include "controller/app/report.hpp"
+#include "controller/app/teaching.hpp"
+#include "hal/rng.hpp"
+#include "hal/sim/world_geometry.hpp"
+
+namespace magellan::app {
+
+namespace {
+
+using controller::core::Command;
+using controller::core::CommandType;
+using controller::core::Event;
+using controller::core::EventType;
+using controller::core::Name;
+
+struct LocalizeArgs {
+  std::string world = "ncarai";
+  double distance_m = 200.0;
+  std::string layout;
+  std::string adapt = "off";
+  std::uint64_t seed = 1;
+  std::string json;
+  std::string csv;
+};
+
+// Half the width of the clear corridor a random leg needs.
+constexpr double kLegHalfWidth_m = 0.45;
+
+// A goal of the drive: a world point and, when reaching it crosses into another room, the
+// room to announce on arrival.
+struct Leg {
+  hal::Vec2 to;
+  std::string enter_room;  // empty: same room
+};
+
+// Picks legs: from place to place over the world's links (through doorways), with detours to
+// random clear points of the room in between.
+class Route {
+ public:
+  Route(const sim::World& w, const sim::Layout* layout, std::uint64_t seed)
+      : w_(w), solids_(sim::solid_segments(w, sim::arranged_furniture(w, layout))), rng_(seed) {}
+
+  bool clear(hal::Vec2 a, hal::Vec2 b) const {
+    return sim::corridor_clearance(solids_, {a, b}) >= kLegHalfWidth_m;
+  }
+  // The place nearest p in `room` reachable by a clear straight leg (or nearest at all).
+  int nearest_place(hal::Vec2 p, const std::string& room) const {
+    int best = -1;
+    double best_d = 1e9;
+    for (std::size_t i = 0; i < w_.places.size(); ++i) {
+      const sim::Place& pl = w_.places[i];
+      if (pl.room != room) continue;
+      const double d = (pl.pose.translation() - p).norm() + (clear(p, pl.pose.translation()) ? 0 : 100);
+      if (d < best_d) best_d = d, best = static_cast<int>(i);
+    }
+    return best;
+  }
+  // Appends the legs from place `at` onwards; returns the place the legs end at.
+  int plan(int at, std::vector<Leg>& legs) {
+    const sim::Place& p = w_.places[static_cast<std::size_t>(at)];
+    const hal::Vec2 from = p.pose.translation();
+    if (rng_.uniform() < 0.5) {  // a detour to a random clear point of the room
+      const sim::Room* room = w_.find_room(p.room);
+      for (int attempt = 0; attempt < 400; ++attempt) {
+        const hal::Vec2 q{rng_.uniform(-7.0, 7.0), rng_.uniform(-7.0, 7.0)};
+        const hal::Vec2 qw = room->frame.apply(q);
+        if (!room->contains(qw) || sim::clearance(solids_, qw) < 0.5 || (qw - from).norm() < 1.0 ||
+            !clear(from, qw))
+          continue;
+        const int back = nearest_place(qw, p.room);
+        if (!clear(qw, w_.places[static_cast<std::size_t>(back)].pose.translation())) continue;
+        legs.push_back({qw, ""});
+        legs.push_back({w_.places[static_cast<std::size_t>(back)].pose.translation(), ""});
+        return back;
+      }
+    }
+    std::vector<int> next;
+    for (const sim::Link& l : w_.links) {
+      if (l.from == p.name) next.push_back(w_.place_index(l.to));
+      if (l.bidirectional && l.to == p.name) next.push_back(w_.place_index(l.from));
+    }
+    if (next.empty()) return at;
+    const int n = next[rng_.below(next.size())];
+    const sim::Place& q = w_.places[static_cast<std::size_t>(n)];
+    if (q.room != p.room) {  // through the doorway: announce the room at its middle
+      legs.push_back({(from + q.pose.translation()) * 0.5, q.room});
+      legs.push_back({q.pose.translation(), ""});
+    } else {
+      legs.push_back({q.pose.translation(), ""});
+    }
+    return n;
+  }
+
+ private:
+  const sim::World& w_;
+  std::vector<hal::Segment> solids_;
+  hal::Rng rng_;
+};
+
+struct Sample {
+  double distance_m;
+  double trans_err_m;
+  double heading_err_deg;  // estimate minus truth, signed
+};
+
+struct RunResult {
+  std::vector<Sample> samples;
+  std::uint64_t accepted = 0, rejected = 0, goals_failed = 0, bumps = 0;
+  double correction_mean_m = 0.0;
+  double distance_m = 0.0;
+  double seconds = 0.0;
+};
+
+RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize) {
+  const hal::RobotConfig robot = hal::default_robot_config();
+  sim::Simulator simulator(world, robot, sim::default_sim_config(), a.seed);
+  simulator.set_people_enabled(true);
+  controller::core::ControllerOptions options;
+  options.localization.enabled = localize;
+  options.localization.adapt_map = a.adapt == "on";
+  controller::core::Controller ctl(robot, options);
+  Host host(simulator, ctl);
+  {
+    Progress progress(std::string("teaching ") + world.name, 1000);
+    teach_world(simulator, ctl, host, [&](int d, int t) { progress.update(static_cast<std::uint64_t>(d * 1000 / t)); });
+  }
+  const sim::Layout* layout = nullptr;
+  if (!a.layout.empty()) {
+    simulator.apply_layout(a.layout);
+    layout = world.find_layout(a.layout);
+  }
+
+  // The robot starts at a known pose: the operator tells it where it is.
+  const sim::Room* start_room = world.room_at(world.start.translation());
+  if (!start_room) throw std::runtime_error(world.source + ": the start is in no room");
+  simulator.place_robot(world.start, world.start.theta);
+  Command set;
+  set.type = CommandType::kSetPose;
+  set.pose = start_room->frame.inverse() * world.start;
+  set.name = Name(start_room->name);
+  ctl.submit(set);
+
+  Route route(world, layout, a.seed ^ 0x10CA112Eull);
+  std::vector<Leg> legs;
+  std::size_t next_leg = 0;
+  int at = route.nearest_place(world.start.translation(), start_room->name);
+  legs.push_back({world.places[static_cast<std::size_t>(at)].pose.translation(), ""});
+  const sim::Room* active = start_room;
+  std::uint32_t id = 0;
+  int retries = 0;
+  auto send = [&] {
+    const Leg& leg = legs[next_leg];
+    Command go;
+    go.type = CommandType::kGoToPose;
+    const hal::Vec2 g = active->frame.inverse().apply(leg.to);
+    go.pose = {g.x, g.y, 0.0};
+    go.id = ++id;
+    ctl.submit(go);
+  };
+  auto advance = [&] {
+    const Leg leg = legs[next_leg];
+    if (!leg.enter_room.empty()) {
+      Command room;
+      room.type = CommandType::kSetRoom;
+      room.name = Name(leg.enter_room);
+      ctl.submit(room);
+      active = world.find_room(leg.enter_room);
+    }
+    retries = 0;
+    ++next_leg;
+    if (next_leg == legs.size()) at = route.plan(at, legs);
+    send();
+  };
+  send();
+
+  RunResult res;
+  double correction_sum = 0.0;
+  const std::uint64_t max_ticks = static_cast<std::uint64_t>(a.distance_m / 0.05 / robot.period_s()) + 10000;
+  Progress progress(localize ? "continuous localization" : "dead reckoning",
+                    static_cast<std::uint64_t>(a.distance_m));
+  for (std::uint64_t t = 0; t < max_ticks; ++t) {
+    // The tick answers the frame the backend holds now: compare with the truth of that moment.
+    const hal::Pose2 truth_world = simulator.truth().pose;
+    host.step([&](const Event& e) {
+      switch (e.type) {
+        case EventType::kGoalReached: advance(); break;
+        case EventType::kGoalFailed:
+          ++res.goals_failed;
+                  // A person in the way: try again, then give the leg up.
+          if (++retries <= 5) send(); else advance();
+          break;
+        case EventType::kBumped: ++res.bumps; break;
+        case EventType::kPoseCorrected: ++res.accepted; correction_sum += e.value; break;
+        case EventType::kRegistrationRejected: ++res.rejected; break;
+        default: break;
+      }
+    });
+    const controller::core::Snapshot& s = ctl.snapshot();
+    if (s.active_room < 0) continue;
+    const sim::Room* room = world.find_room(ctl.map().room(s.active_room).name.view());
+    const hal::Pose2 truth = room->frame.inverse() * truth_world;
+    const hal::Pose2& est = s.odometry.pose;
+    const double d = simulator.stats().distance_m;
+    res.samples.push_back({d, std::hypot(est.x - truth.x, est.y - truth.y),
+                           hal::rad_to_deg(hal::wrap_angle(est.theta - truth.theta))});
+    progress.update(static_cast<std::uint64_t>(d));
+    if (d >= a.distance_m) break;
+  }
+  res.distance_m = simulator.stats().distance_m;
+  res.seconds = static_cast<double>(ctl.snapshot().ticks) * robot.period_s();
+  res.correction_mean_m = res.accepted ? correction_sum / static_cast<double>(res.accepted) : 0.0;
+  return res;
+}
+
+toml::table run_json(const RunResult& r, const Summary& te, const Summary& he) {
+  return toml::table{{"trans_err_m", toml::table{{"mean", te.mean}, {"p95", te.p95}, {"max", te.max}}},
+                     {"trans_err_in_mean", te.mean * kInchesPerMetre},
+                     {"heading_err_deg", toml::table{{"mean", he.mean}, {"max", he.max}}},
+                     {"registrations_accepted", static_cast<std::int64_t>(r.accepted)},
+                     {"registrations_rejected", static_cast<std::int64_t>(r.rejected)},
+                     {"correction_mean_m", r.correction_mean_m},
+                     {"distance_m", r.distance_m},
+                     {"goals_failed", static_cast<std::int64_t>(r.goals_failed)}};
+}
+
+void run_localize(const LocalizeArgs& a) {
+  const sim::World world = sim::load_world(a.world);
+  if (!a.layout.empty() && !world.find_layout(a.layout))
+    throw std::runtime_error(world.source + ": no layout '" + a.layout + "'");
+  const RunResult cl = run_once(a, world, true);
+  const RunResult dr = run_once(a, world, false);
+
+  auto stats = [](const RunResult& r, Summary* te, Summary* he) {
+    std::vector<double> t, h;
+    for (const Sample& s : r.samples) t.push_back(s.trans_err_m), h.push_back(std::abs(s.heading_err_deg));
+    *te = summarize(t);
+    *he = summarize(h);
+  };
+  Summary cte, che, dte, dhe;
+  stats(cl, &cte, &che);
+  stats(dr, &dte, &dhe);
+
+  std::cout << "magellan localize: world " << world.name << ", layout "
+            << (a.layout.empty() ? "as taught" : a.layout) << ", adapt " << a.adapt << ", seed "
+            << a.seed << ", people on, " << fixed(cl.distance_m, 1) << " m driven\n\n";
+  Table t({"figure", "continuous localization", "dead reckoning"});
+  auto both = [&](const std::string& name, double c, double d, int dec) {
+    t.row({name, fixed(c, dec), fixed(d, dec)});
+  };
+  both("translation error mean, m", cte.mean, dte.mean, 3);
+  both("translation error p95, m", cte.p95, dte.p95, 3);
+  both("translation error max, m", cte.max, dte.max, 3);
+  both("translation error mean, in", cte.mean * kInchesPerMetre, dte.mean * kInchesPerMetre, 1);
+  both("translation error p95, in", cte.p95 * kInchesPerMetre, dte.p95 * kInchesPerMetre, 1);
+  both("translation error max, in", cte.max * kInchesPerMetre, dte.max * kInchesPerMetre, 1);
+  both("heading error mean, deg", che.mean, dhe.mean, 2);
+  both("heading error max, deg", che.max, dhe.max, 2);
+  t.row({"registrations accepted / rejected",
+         std::to_string(cl.accepted) + " / " + std::to_string(cl.rejected),
+         std::to_string(dr.accepted) + " / " + std::to_string(dr.rejected)});
+  t.row({"mean correction, in", fixed(cl.correction_mean_m * kInchesPerMetre, 2), "-"});
+  both("distance driven, m", cl.distance_m, dr.distance_m, 1);
+  t.row({"goals failed (retried)", std::to_string(cl.goals_failed), std::to_string(dr.goals_failed)});
+  std::cout << t.render();
+
+  if (!a.csv.empty()) {
+    std::ofstream f(a.csv);
+    if (!f) throw std::runtime_error("cannot write " + a.csv);
+    f << "mode,distance_m,trans_err_m,trans_err_in,heading_err_deg\n";  // heading: estimate - truth
+    auto rows = [&](const char* mode, const RunResult& r) {
+      double next = 0.0;
+      for (const Sample& s : r.samples) {
+        if (s.distance_m < next) continue;
+        next = s.distance_m + 0.5;
+        f << mode << ',' << s.distance_m << ',' << s.trans_err_m << ','
+          << s.trans_err_m * kInchesPerMetre << ',' << s.heading_err_deg << '\n';
+      }
+    };
+    rows("cl", cl);
+    rows("dead_reckoning", dr);
+    std::cout << "wrote " << a.csv << '\n';
+  }
+  if (!a.json.empty()) {
+    toml::table j{{"world", world.name},
+                  {"layout", a.layout.empty() ? std::string("taught") : a.layout},
+                  {"adapt", a.adapt},
+                  {"seed", static_cast<std::int64_t>(a.seed)},
+                  {"distance_m", a.distance_m},
+                  {"cl", run_json(cl, cte, che)},
+                  {"dead_reckoning", run_json(dr, dte, dhe)}};
+    write_json(a.json, j);
+    std::cout << "wrote " << a.json << '\n';
+  }
+}
+
+}  // namespace
+
+void add_localize_command(CLI::App& app) {
+  auto args = std::make_shared<LocalizeArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "localize",
+      "Teach the world, then drive random waypoints through its rooms (people walking) twice\n"
+      "from the same seed -- with continuous localization and with dead reckoning alone -- and\n"
+      "report the pose error against the simulated truth.");
+  cmd->add_option("--world", args->world, "World file, or a built-in world: ncarai, stanford")->capture_default_str();
+  cmd->add_option("--distance", args->distance_m, "Distance to drive, metres")
+      ->capture_default_str()->check(CLI::Range(1.0, 1e6));
+  cmd->add_option("--layout", args->layout, "Furniture layout applied after teaching (e.g. rearranged)");
+  cmd->add_option("--adapt", args->adapt, "Map adaptation: fuse accepted short-term grids into the room grid")
+      ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--seed", args->seed, "Seed of the simulator and of the route")->capture_default_str();
+  cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
+  cmd->add_option("--csv", args->csv, "Write the error against distance travelled as CSV to this file");
+  cmd->callback([args] { run_localize(*args); });
+}
+
+}  // namespace magellan::app

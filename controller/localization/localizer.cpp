@@ -1,0 +1,163 @@
+// Continuous localization with short-term grids (paper 2.4).
+#include "controller/localization/localizer.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hal/rng.hpp"
+
+namespace magellan::controller::localization {
+
+const char* validate(const LocalizerOptions& o) {
+  if (!(o.translation_gain > 0.0 && o.translation_gain <= 1.0) ||
+      !(o.rotation_gain > 0.0 && o.rotation_gain <= 1.0))
+    return "localizer gains must be in (0, 1]";
+  if (!(std::abs(o.turret_scan_radps) < 10.0))
+    return "localizer |turret_scan_radps| must be below 10";
+  if (o.min_free_evidence < 0 || o.min_occupied_evidence < 0)
+    return "localizer evidence thresholds must be >= 0";
+  if (!(o.maturity_m > 0.05 && o.maturity_m < 100.0))
+    return "localizer maturity_m must be in (0.05, 100)";
+  if (const char* e = validate(o.registration)) return e;
+  if (const char* e = validate(o.adaptation)) return e;
+  return nullptr;
+}
+
+namespace {
+const LocalizerOptions& checked(const LocalizerOptions& o) {
+  if (const char* e = validate(o)) throw std::invalid_argument(e);
+  return o;
+}
+}  // namespace
+
+Localizer::Localizer(const LocalizerOptions& options, int grids,
+                     const grid::EvidenceGridOptions& grid, const hal::RobotConfig& robot)
+    : options_(checked(options)), fuser_(options.fusion, robot), registration_(options.registration) {
+  if (grids < 1) throw std::invalid_argument("localizer needs at least one short-term grid");
+  slots_.reserve(static_cast<std::size_t>(grids));
+  for (int i = 0; i < grids; ++i) slots_.push_back(Slot{grid::EvidenceGrid(grid), {}, 0.0, SlotState::kFree});
+}
+
+void Localizer::reset() {
+  for (Slot& s : slots_) {
+    if (s.state != SlotState::kFree) ++stats_.dropped;
+    s.state = SlotState::kFree;
+  }
+  job_slot_ = -1;
+  scheduled_ = false;
+}
+
+int Localizer::live_grids() const {
+  int n = 0;
+  for (const Slot& s : slots_) n += s.state != SlotState::kFree;
+  return n;
+}
+
+void Localizer::threshold(grid::EvidenceGrid& g) const {
+  const int prior = g.prior();
+  for (int y = 0; y < g.height(); ++y)
+    for (int x = 0; x < g.width(); ++x) {
+      const int v = g.log_odds(x, y) - prior;
+      if ((v > 0 && v < options_.min_occupied_evidence) || (v < 0 && -v < options_.min_free_evidence))
+        g.set_log_odds(x, y, prior);
+    }
+}
+
+void Localizer::fuse(const core::OdometryState& odo, const hal::SensorFrame& frame) {
+  if (!options_.enabled) return;
+  const double stagger = options_.maturity_m / static_cast<double>(slots_.size());
+  if (!scheduled_) {
+    next_start_ = odo.distance_m;
+    scheduled_ = true;
+  }
+  if (odo.distance_m >= next_start_) {
+    for (Slot& s : slots_) {
+      if (s.state != SlotState::kFree) continue;
+      s.grid.clear();
+      s.origin = odo.pose;
+      s.start_distance = odo.distance_m;
+      s.state = SlotState::kBuilding;
+      ++stats_.grids_started;
+      next_start_ += stagger;
+      // Catch up after a long stop of the schedule (all slots busy), without a burst.
+      if (next_start_ < odo.distance_m) next_start_ = odo.distance_m + stagger;
+      break;
+    }
+  }
+  for (Slot& s : slots_) {
+    if (s.state != SlotState::kBuilding) continue;
+    const hal::Vec2 p = s.origin.inverse().apply(odo.pose.translation());
+    const grid::TurretPose tp{p.x, p.y, hal::wrap_angle(odo.turret_rad - s.origin.theta)};
+    fuser_.fuse(s.grid, tp, frame);
+    if (odo.distance_m - s.start_distance >= options_.maturity_m) s.state = SlotState::kMature;
+  }
+}
+
+bool Localizer::step(grid::EvidenceGrid& room, std::int64_t work_budget) {
+  if (job_slot_ < 0) {
+    // The oldest mature grid goes first.
+    for (int i = 0; i < static_cast<int>(slots_.size()); ++i) {
+      const Slot& s = slots_[static_cast<std::size_t>(i)];
+      if (s.state == SlotState::kMature &&
+          (job_slot_ < 0 || s.start_distance < slots_[static_cast<std::size_t>(job_slot_)].start_distance))
+        job_slot_ = i;
+    }
+    if (job_slot_ < 0) return false;
+    Slot& s = slots_[static_cast<std::size_t>(job_slot_)];
+    s.state = SlotState::kRegistering;
+    threshold(s.grid);
+    registration_.start(s.grid, room, s.origin);
+  }
+  if (registration_.step(work_budget) != match::SearchStatus::kDone) return false;
+  Slot& s = slots_[static_cast<std::size_t>(job_slot_)];
+  const RegistrationResult& r = registration_.result();
+  if (r.accepted()) {
+    ++stats_.accepted;
+    if (options_.adapt_map)
+      stats_.adapted_cells += static_cast<std::uint64_t>(adapt_room_grid(
+          room, s.grid, match::from_pose(r.found, room.resolution()), options_.adaptation));
+  } else {
+    ++stats_.rejected;
+  }
+  s.state = SlotState::kFree;  // discarded; the memory is reused by the next grid
+  job_slot_ = -1;
+  return true;
+}
+
+void Localizer::corrected(const hal::Pose2& correction, const hal::Pose2& pose_before) {
+  for (Slot& s : slots_)
+    if (s.state != SlotState::kFree) s.origin = correction * s.origin;
+  const hal::Pose2 after = correction * pose_before;
+  stats_.correction_sum_m += std::hypot(after.x - pose_before.x, after.y - pose_before.y);
+  stats_.correction_sum_rad += std::abs(hal::wrap_angle(correction.theta));
+}
+
+hal::Pose2 Localizer::correction_for(const hal::Pose2& pose) const {
+  const hal::Pose2 full = registration_.result().correction;
+  if (options_.translation_gain == 1.0 && options_.rotation_gain == 1.0) return full;
+  // The offset in the robot's frame, scaled, then back to a left-composed correction.
+  const hal::Pose2 d = pose.inverse() * (full * pose);
+  const hal::Pose2 scaled{options_.translation_gain * d.x, options_.translation_gain * d.y,
+                          options_.rotation_gain * d.theta};
+  return (pose * scaled) * pose.inverse();
+}
+
+std::uint64_t Localizer::state_hash() const {
+  hal::Fnv1a h;
+  for (const Slot& s : slots_) {
+    h.add(static_cast<int>(s.state));
+    if (s.state == SlotState::kFree) continue;
+    h.add(s.origin.x);
+    h.add(s.origin.y);
+    h.add(s.origin.theta);
+    h.add(s.start_distance);
+    h.add(s.grid.state_hash());
+  }
+  h.add(job_slot_);
+  h.add(next_start_);
+  h.add(stats_.accepted);
+  h.add(stats_.rejected);
+  return h.value();
+}
+
+}  // namespace magellan::controller::localization

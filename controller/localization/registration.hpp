@@ -1,0 +1,114 @@
+// Registration of a mature short-term grid against the active room grid (paper 2.4): the
+// paper's hill climb within +-6 in and +-2 deg on the metric in which unknown cells never
+// score, run as a bounded job sliced across ticks, then judged. A weak, ambiguous or
+// featureless match is rejected and yields no correction, so a bad grid cannot move the pose.
+#pragma once
+
+#include <cstdint>
+
+#include "controller/grid/evidence_grid.hpp"
+#include "controller/match/hill_climb.hpp"
+#include "controller/match/match_types.hpp"
+#include "hal/geometry.hpp"
+
+namespace magellan::controller::localization {
+
+struct RegistrationOptions {
+  // The paper's search; its defaults are the +-6 in / +-2 deg bounds of paper 2.4.
+  match::HillClimbOptions climb;
+  // Work units one per-cell reference evaluation costs against job_budget_per_tick (a 128 x
+  // 128 reference evaluation costs about as much as this many bit-plane evaluations).
+  std::int64_t evaluation_cost = 256;
+  // A short-term grid with fewer occupied cells than this has nothing to register on.
+  int min_occupied_cells = 60;
+  // Best score (cells that agree, both occupied or both free) needed to accept.
+  int min_score = 400;
+  // Fraction of the cells known in both grids under the found transform that must agree: a
+  // grid of the wrong room overlaps known cells but disagrees on many of them.
+  double min_agreement = 0.90;
+  // Lead over the runner-up (a transform one cell or one degree away) as a fraction of the
+  // best score; below it the match is ambiguous (a corridor, a featureless stretch).
+  double min_margin_fraction = 0.004;
+  // Occupied cells that must agree (both occupied): free space alone does not pin a pose.
+  int min_occupied_agreement = 25;
+  // Fraction of the short-term grid's occupied cells over known room cells that land on
+  // occupied room cells: the walls it saw must be the room's walls. Free space agrees between
+  // most rooms; this is what tells a wrong room's grid apart.
+  double min_occupied_fraction = 0.45;
+  // When the best transform lies on the search bound and a transform beyond it scores higher,
+  // the pose error is larger than the bounds: accept the bounded offset as a partial
+  // correction towards the better match (the next grids finish the job) instead of rejecting
+  // it as ambiguous, so an error that once exceeds the bounds does not stay forever.
+  bool accept_at_bound = true;
+};
+
+const char* validate(const RegistrationOptions& options);
+
+enum class RegistrationStatus : std::uint8_t {
+  kAccepted = 0,
+  kFeatureless = 1,  // too few occupied cells in the short-term grid
+  kWeak = 2,         // score, agreement or occupied agreement below the thresholds
+  kAmbiguous = 3,    // margin over the runner-up below the threshold
+  kFailed = 4,       // the grids could not be matched (geometry differs)
+  kAtBound = 5,      // accepted: a partial correction at the search bound (see options)
+};
+
+const char* to_string(RegistrationStatus s);
+
+struct RegistrationResult {
+  RegistrationStatus status = RegistrationStatus::kFailed;
+  hal::Pose2 origin;      // short-term grid origin by odometry (room frame)
+  hal::Pose2 found;       // the origin's pose the registration found (room frame)
+  // Correction to compose on the left of any odometry pose of that frame: found * origin^-1.
+  hal::Pose2 correction;
+  int score = 0;
+  int margin = 0;
+  int overlap = 0;             // cells known in both grids under the found transform
+  int occupied_agreement = 0;  // of the agreeing cells, those occupied in both
+  int occupied_overlap = 0;    // short-term occupied cells over known room cells
+  double occupied_fraction = 0.0;  // occupied_agreement / occupied_overlap
+  double agreement = 0.0;      // score / overlap
+  std::int64_t evaluations = 0;
+  bool accepted() const {
+    return status == RegistrationStatus::kAccepted || status == RegistrationStatus::kAtBound;
+  }
+};
+
+class Registration {
+ public:
+  // Reserves the hill climb's history. Throws std::invalid_argument on invalid options.
+  explicit Registration(const RegistrationOptions& options);
+  Registration(const Registration&) = delete;
+  Registration& operator=(const Registration&) = delete;
+
+  // Begins registering `short_term` (centred on `origin`, the odometry pose where it was
+  // started, in the room frame) against `room` (centred on the room frame). The grids are
+  // borrowed and must stay unchanged until the job is done.
+  void start(const grid::EvidenceGrid& short_term, const grid::EvidenceGrid& room,
+             const hal::Pose2& origin);
+  // Spends at most `work_budget` work units; the result does not depend on the slicing.
+  match::SearchStatus step(std::int64_t work_budget);
+  bool running() const { return status_ == match::SearchStatus::kRunning; }
+  const RegistrationResult& result() const { return result_; }
+  const RegistrationOptions& options() const { return options_; }
+
+ private:
+  void judge();
+  bool at_bound(const match::CellTransform& t) const;
+
+  RegistrationOptions options_;
+  match::HillClimb climb_;
+  const grid::EvidenceGrid* short_term_ = nullptr;
+  const grid::EvidenceGrid* room_ = nullptr;
+  match::SearchStatus status_ = match::SearchStatus::kIdle;
+  RegistrationResult result_;
+};
+
+// Cells known in both grids under t (cells of `stored`, rad); of the agreeing ones, those
+// occupied in both; and the cells of `rec` occupied over known stored cells. Same cell
+// mapping as the reference score.
+void known_overlap(const grid::EvidenceGrid& rec, const grid::EvidenceGrid& stored,
+                   const match::CellTransform& t, int* overlap, int* occupied_agreement,
+                   int* occupied_overlap);
+
+}  // namespace magellan::controller::localization

@@ -1,0 +1,245 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "controller/localization/map_adapter.hpp"
+#include "controller/localization/registration.hpp"
+#include "controller/match/cell_mapping.hpp"
+#include "controller/match/reference_score.hpp"
+#include "tests/controller/match_test_scenes.hpp"
+
+using namespace magellan;
+using controller::grid::CellState;
+using controller::grid::EvidenceGrid;
+using controller::grid::SensorFuser;
+using controller::localization::Registration;
+using controller::localization::RegistrationOptions;
+using controller::localization::RegistrationResult;
+using controller::localization::RegistrationStatus;
+using controller::match::SearchStatus;
+namespace testing = controller::testing;
+
+namespace {
+
+const double kRes = 15.24 / 128;
+
+// A room grid swept at three viewpoints (frame = the room's), and a short-term grid centred on
+// `origin` (room frame, the truth) from readings along a 2.4 m path, as the robot sees while
+// driving: IR and the laser (and optionally the sonar) at each step, the turret scanning.
+struct Scenario {
+  testing::Scene scene;
+  EvidenceGrid room, short_term;
+  hal::Pose2 origin;
+};
+
+void build_room(EvidenceGrid& room, const testing::Scene& scene) {
+  const hal::RobotConfig robot = hal::default_robot_config();
+  const SensorFuser fuser({}, robot);
+  for (const hal::Pose2& v : {hal::Pose2{0, 0, 0}, hal::Pose2{1.0, 0.4, 1.0}, hal::Pose2{-1.0, -0.5, 2.0}})
+    testing::sweep(room, fuser, robot, scene, {}, v);
+}
+
+// With sonar off, the grid is fused as the localizer's default (LocalizerOptions::fusion).
+void drive(EvidenceGrid& g, const testing::Scene& scene, const hal::Pose2& origin,
+           bool sonar = false) {
+  const hal::RobotConfig robot = hal::default_robot_config();
+  controller::grid::SensorFuserOptions o;
+  o.use_sonar = sonar;
+  const SensorFuser fuser(o, robot);
+  // A gentle arc at 0.04 m per tick.
+  for (int k = 0; k <= 60; ++k) {
+    const double s = 0.04 * k;
+    const hal::Pose2 rel{s, 0.15 * std::sin(s), 0.15 * std::cos(s)};
+    const hal::Pose2 world = origin * rel;
+    // Scanning at 90 deg/s for the laser-only grid; the sonar ring covers all around, so with
+    // it the turret swings +-60 deg about the path instead.
+    const double turret = sonar ? hal::deg_to_rad(60.0) * std::sin(0.5 * k) : hal::deg_to_rad(9.0 * k);
+    const hal::SensorFrame f = testing::render_frame(scene, robot, world.translation(), world.theta + turret, true);
+    fuser.fuse(g, {rel.x, rel.y, rel.theta + turret}, f);
+  }
+}
+
+void build(Scenario& s, hal::Rng& rng, bool sonar = false) {
+  s.scene = testing::random_room(rng, 1.6);
+  build_room(s.room, s.scene);
+  s.origin = {rng.uniform(-0.6, 0.6), rng.uniform(-0.6, 0.6), rng.uniform(-3.1, 3.1)};
+  drive(s.short_term, s.scene, s.origin, sonar);
+}
+
+RegistrationResult run(Registration& r, const EvidenceGrid& st, const EvidenceGrid& room,
+                       const hal::Pose2& initial, std::int64_t budget) {
+  r.start(st, room, initial);
+  int calls = 0;
+  while (r.step(budget) != SearchStatus::kDone) REQUIRE(++calls < 100000);
+  return r.result();
+}
+
+}  // namespace
+
+TEST_CASE("registration recovers offsets up to 6 in and 2 deg within a cell and 0.5 deg",
+          "[integration]") {
+  hal::Rng rng(5);
+  Registration reg(RegistrationOptions{});
+  const double e = 0.1524, a = hal::deg_to_rad(2.0);
+  const double errors[][3] = {{e, 0, 0}, {0, -e, 0}, {0, 0, a}, {-e, e, -a},
+                              {e, e, a}, {-e, -e, a}, {0.5 * e, -e, -0.5 * a}, {0.07, 0.03, 0.01}};
+  int accepted = 0;
+  for (int room = 0; room < 4; ++room) {
+    // Sonar, IR and laser, as the paper's short-term grids (the synthetic sonar has no
+    // specular echoes).
+    Scenario s;
+    build(s, rng, true);
+    for (int i = room; i < 8; i += 4) {
+      // Odometry believes the grid started at `initial`; the truth is s.origin.
+      const hal::Pose2 initial{s.origin.x + errors[i][0], s.origin.y + errors[i][1],
+                               hal::wrap_angle(s.origin.theta + errors[i][2])};
+      const RegistrationResult r = run(reg, s.short_term, s.room, initial, 1 << 20);
+      INFO("room " << room << " error " << i << ": " << to_string(r.status) << " score " << r.score
+                   << " margin " << r.margin << " agreement " << r.agreement);
+      CHECK(std::abs(r.found.x - s.origin.x) <= kRes);
+      CHECK(std::abs(r.found.y - s.origin.y) <= kRes);
+      CHECK(std::abs(hal::wrap_angle(r.found.theta - s.origin.theta)) <= hal::deg_to_rad(0.5));
+      // The correction carries the odometry origin onto the found one.
+      const hal::Pose2 c = r.correction * initial;
+      CHECK(std::abs(c.x - r.found.x) < 1e-9);
+      CHECK(std::abs(c.y - r.found.y) < 1e-9);
+    }
+  }
+  // The localizer's default grids (laser and IR, the turret scanning) pass the acceptance
+  // thresholds for true offsets, and what they accept is right.
+  for (int room = 0; room < 4; ++room) {
+    Scenario s;
+    build(s, rng);
+    for (int i = room; i < 8; i += 4) {
+      const hal::Pose2 initial{s.origin.x + errors[i][0], s.origin.y + errors[i][1],
+                               hal::wrap_angle(s.origin.theta + errors[i][2])};
+      const RegistrationResult r = run(reg, s.short_term, s.room, initial, 1 << 20);
+      INFO("room " << room << " error " << i << ": " << to_string(r.status));
+      if (!r.accepted()) continue;
+      ++accepted;
+      CHECK(std::abs(r.found.x - s.origin.x) <= kRes);
+      CHECK(std::abs(r.found.y - s.origin.y) <= kRes);
+      CHECK(std::abs(hal::wrap_angle(r.found.theta - s.origin.theta)) <= hal::deg_to_rad(1.0));
+    }
+  }
+  CHECK(accepted >= 6);
+}
+
+TEST_CASE("registration does not depend on how the job is sliced", "[integration]") {
+  hal::Rng rng(8);
+  Scenario s;
+  build(s, rng);
+  const hal::Pose2 initial = s.origin * hal::Pose2{0.08, -0.05, 0.02};
+  Registration reg(RegistrationOptions{});
+  const RegistrationResult whole = run(reg, s.short_term, s.room, initial, 1 << 30);
+  // 256 work units: one evaluation per call.
+  const RegistrationResult sliced = run(reg, s.short_term, s.room, initial, 256);
+  CHECK(sliced.found == whole.found);
+  CHECK(sliced.score == whole.score);
+  CHECK(sliced.status == whole.status);
+  CHECK(sliced.evaluations == whole.evaluations);
+  // A budget below one evaluation's cost makes no progress and never overruns.
+  reg.start(s.short_term, s.room, initial);
+  CHECK(reg.step(255) == SearchStatus::kRunning);
+}
+
+TEST_CASE("unknown cells never score in registration", "[integration]") {
+  hal::Rng rng(9);
+  Scenario s;
+  build(s, rng);
+  const hal::Pose2 initial = s.origin * hal::Pose2{0.1, 0.05, -0.02};
+  Registration reg(RegistrationOptions{});
+  const RegistrationResult r = run(reg, s.short_term, s.room, initial, 1 << 30);
+  const auto t = controller::match::from_pose(r.found, kRes);
+  using controller::match::Metric;
+  using controller::match::reference_score;
+  // Change every room cell that lies under an unknown (or outside) short-term cell at the
+  // found transform, through the matcher's own cell mapping: the known-only score and the
+  // known overlap must not move, while the place-recognition metric, which scores unknown
+  // against unknown, does.
+  EvidenceGrid room(s.room.options());
+  room.copy_from(s.room);
+  const controller::match::Rotation rot(t.theta);
+  int changed = 0;
+  for (int y = 0; y < room.height(); ++y)
+    for (int x = 0; x < room.width(); ++x) {
+      int sx = 0, sy = 0;
+      const bool inside = controller::match::source_cell(
+          rot, x + 0.5 - 0.5 * room.width() - t.x, y + 0.5 - 0.5 * room.height() - t.y,
+          s.short_term.width(), s.short_term.height(), sx, sy);
+      if (inside && s.short_term.state(sx, sy) != CellState::kUnknown) continue;
+      const CellState was = room.state(x, y);
+      room.set_log_odds(x, y, was == CellState::kOccupied ? -150 : 200);  // flip or invent
+      ++changed;
+    }
+  REQUIRE(changed > 1000);
+  CHECK(reference_score(s.short_term, room, t, Metric::kKnownOnly) == r.score);
+  CHECK(reference_score(s.short_term, room, t, Metric::kKnownOnly) ==
+        reference_score(s.short_term, s.room, t, Metric::kKnownOnly));
+  int overlap = 0, occupied = 0, occupied_overlap = 0;
+  controller::localization::known_overlap(s.short_term, room, t, &overlap, &occupied, &occupied_overlap);
+  CHECK(overlap == r.overlap);
+  CHECK(occupied == r.occupied_agreement);
+  CHECK(reference_score(s.short_term, room, t, Metric::kThreeState) !=
+        reference_score(s.short_term, s.room, t, Metric::kThreeState));
+}
+
+TEST_CASE("a wrong-room grid or a featureless grid is rejected, not applied", "[integration]") {
+  hal::Rng rng(13);
+  Registration reg(RegistrationOptions{});
+  int wrong_rejected = 0;
+  for (int k = 0; k < 4; ++k) {
+    Scenario a, b;
+    build(a, rng);
+    build(b, rng);
+    // a's short-term grid against b's room grid, from where a's grid really started.
+    const RegistrationResult r = run(reg, a.short_term, b.room, a.origin, 1 << 30);
+    INFO(to_string(r.status) << " score " << r.score << " agreement " << r.agreement
+                             << " occupied " << r.occupied_agreement);
+    wrong_rejected += !r.accepted();
+  }
+  CHECK(wrong_rejected == 4);
+
+  // A robot driving through open space far from any wall sees free space only.
+  Scenario s;
+  build(s, rng);
+  EvidenceGrid open;
+  drive(open, testing::Scene{}, s.origin);
+  REQUIRE(open.count(CellState::kFree) > 100);
+  const RegistrationResult r = run(reg, open, s.room, s.origin, 1 << 30);
+  CHECK(r.status == RegistrationStatus::kFeatureless);
+  CHECK(!r.accepted());
+  CHECK(r.evaluations == 0);  // nothing to register: no search spent
+}
+
+TEST_CASE("map adaptation lets a lasting change in and washes a passing one out", "[unit]") {
+  using controller::localization::adapt_room_grid;
+  using controller::localization::MapAdaptationOptions;
+  const MapAdaptationOptions o;
+  EvidenceGrid room, seen_free, seen_person;
+  for (int y = 60; y < 68; ++y)
+    for (int x = 60; x < 68; ++x) {
+      room.set_log_odds(x, y, 300);        // a table in the taught map ...
+      seen_free.set_log_odds(x, y, -200);  // ... that has gone
+    }
+  const controller::match::CellTransform identity{};
+  // One pass, or two, do not remove it.
+  CHECK(adapt_room_grid(room, seen_free, identity, o) == 64);
+  adapt_room_grid(room, seen_free, identity, o);
+  CHECK(room.state(63, 63) == CellState::kOccupied);
+  // A change seen over several passes does.
+  for (int pass = 0; pass < 4; ++pass) adapt_room_grid(room, seen_free, identity, o);
+  CHECK(room.state(63, 63) == CellState::kFree);
+  // A person seen once where the map is sure of free space leaves the cell free, and the next
+  // pass without the person makes it surer again.
+  room.set_log_odds(40, 40, -200);
+  seen_person.set_log_odds(40, 40, 350);
+  adapt_room_grid(room, seen_person, identity, o);
+  CHECK(room.state(40, 40) == CellState::kFree);
+  const int after_person = room.log_odds(40, 40);
+  EvidenceGrid seen_empty;
+  seen_empty.set_log_odds(40, 40, -200);
+  adapt_room_grid(room, seen_empty, identity, o);
+  CHECK(room.log_odds(40, 40) < after_person);
+  // Cells the short-term grid never sensed stay as they are.
+  CHECK(room.state(10, 10) == CellState::kUnknown);
+}
