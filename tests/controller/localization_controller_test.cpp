@@ -82,8 +82,10 @@ TEST_CASE("tick performs no heap allocation over 10,000 ticks with localization 
       c = rig.ctl.tick(frame);
       Event e;
       while (rig.ctl.poll(e)) {
-        if (e.type == EventType::kGoalReached || e.type == EventType::kGoalFailed)
-          rig.ctl.submit(go_to(legs[id % 2], ++id));
+        if (e.type == EventType::kGoalReached || e.type == EventType::kGoalFailed) {
+          ++id;
+          rig.ctl.submit(go_to(legs[(id + 1) % 2], id));
+        }
         corrected += e.type == EventType::kPoseCorrected;
         rejected += e.type == EventType::kRegistrationRejected;
       }
@@ -116,8 +118,10 @@ TEST_CASE("continuous localization keeps the pose nearer the truth than odometry
     for (int t = 0; t < 6000; ++t) {
       const hal::Pose2 truth = rig.in_library(rig.sim.truth().pose);
       rig.step([&](const Event& e) {
-        if (e.type == EventType::kGoalReached || e.type == EventType::kGoalFailed)
-          rig.ctl.submit(go_to(legs[id % 2], ++id));
+        if (e.type == EventType::kGoalReached || e.type == EventType::kGoalFailed) {
+          ++id;
+          rig.ctl.submit(go_to(legs[(id + 1) % 2], id));
+        }
       });
       const hal::Pose2 est = rig.ctl.snapshot().odometry.pose;
       err_sum += std::hypot(est.x - truth.x, est.y - truth.y);
