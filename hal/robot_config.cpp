@@ -25,6 +25,7 @@ RobotConfig parse_robot_config(std::string_view text, const std::string& source)
   c.base.max_turret_radps = deg_to_rad(r.number_in(b, "max_turret_dps", 1.0, 3600.0));
   c.base.max_turret_accel = deg_to_rad(r.number_in(b, "max_turret_accel_dps2", 1.0, 36000.0));
   c.base.bumper_segments = static_cast<int>(r.integer_in(b, "bumper_segments", 1, 32));
+  c.base.angle_resolution_rad = deg_to_rad(r.number_in_or(b, "angle_resolution_deg", 0.0, 10.0, 0.0));
 
   const toml::table& s = r.table(root, "sonar");
   c.sonar.count = static_cast<int>(r.integer_in(s, "count", 1, kSonarCount));

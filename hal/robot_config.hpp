@@ -18,6 +18,9 @@ struct BaseConfig {
   double max_turret_radps = 0.0;         // |turret rate| limit
   double max_turret_accel = 0.0;         // rad/s^2
   int bumper_segments = 0;               // bumper ring split into this many equal arcs
+  // Resolution of the steering and turret encoders and of the angles they can be defined to
+  // (0.1 deg on the Nomad 200); 0: continuous.
+  double angle_resolution_rad = 0.0;
 };
 
 struct SonarConfig {

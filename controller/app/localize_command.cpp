@@ -148,7 +148,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   // The robot starts at a known pose: the operator tells it where it is.
   const sim::Room* start_room = world.room_at(world.start.translation());
   if (!start_room) throw std::runtime_error(world.source + ": the start is in no room");
-  simulator.place_robot(world.start, world.start.theta);
+  put_down(simulator, world.start);
   Command set;
   set.type = CommandType::kSetPose;
   set.pose = start_room->frame.inverse() * world.start;

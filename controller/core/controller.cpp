@@ -56,25 +56,34 @@ void Controller::reject(const Command& c, const char* why) {
   emit(e);
 }
 
-void Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
-                             EventType type) {
+hal::Pose2 Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
+                                   EventType type) {
   // The encoder frame is the pose estimate: redefine the encoders (paper 2.4). The turret
-  // keeps its angle relative to the base.
+  // keeps its angle relative to the base. Both angles are defined on the encoders' own
+  // resolution, so that the base takes the heading exactly as asked and the relative angle
+  // survives: rounding the two separately changed it by up to one count per definition, a
+  // random walk that over hundreds of corrections left the turret -- and so every range --
+  // most of a degree off the base (stanford, ideal odometry: +0.7 deg after teaching).
   const OdometryState& o = odometry_.state();
-  const double turret = pose.theta + hal::wrap_angle(o.turret_rad - o.pose.theta);
+  const double q = robot_.base.angle_resolution_rad;
+  auto snap = [q](double a) { return q > 0.0 ? std::round(a / q) * q : a; };
+  hal::Pose2 p = pose;
+  p.theta = hal::wrap_angle(snap(pose.theta));
+  const double turret = p.theta + snap(hal::wrap_angle(o.turret_rad - o.pose.theta));
   out.define_position = true;
-  out.define_x_m = pose.x;
-  out.define_y_m = pose.y;
+  out.define_x_m = p.x;
+  out.define_y_m = p.y;
   out.define_angle = true;
-  out.define_steering_rad = hal::wrap_angle_positive(pose.theta);
+  out.define_steering_rad = hal::wrap_angle_positive(p.theta);
   out.define_turret_rad = hal::wrap_angle_positive(turret);
-  odometry_.expect_definition(pose, turret);
+  odometry_.expect_definition(p, turret);
   // A pose from outside invalidates the short-term grids' origins; a correction moves them.
   if (type != EventType::kPoseCorrected) localizer_.reset();
-  if (type == EventType::kPoseCorrected) return;
+  if (type == EventType::kPoseCorrected) return p;
   Event e = event(type, id);
-  e.pose = pose;
+  e.pose = p;
   emit(e);
+  return p;
 }
 
 void Controller::handle(const Command& c, hal::CommandFrame& out) {
@@ -266,9 +275,8 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
   ++snap_.registrations_accepted;
   const hal::Pose2 before = odometry_.state().pose;
   const hal::Pose2 correction = localizer_.correction_for(before);
-  const hal::Pose2 after = correction * before;
-  define_pose(after, 0, out, EventType::kPoseCorrected);
-  localizer_.corrected(correction, before);
+  const hal::Pose2 after = define_pose(correction * before, 0, out, EventType::kPoseCorrected);
+  localizer_.corrected(after * before.inverse(), before);
   Event e = event(EventType::kPoseCorrected, 0);
   e.pose = after;
   e.score = r.score;

@@ -91,8 +91,10 @@ class Controller {
   void step_sweep(const hal::SensorFrame& frame, Velocities* v);
   void finish_sweep();
   void step_recognition();
-  void define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
-                   EventType type = EventType::kPoseDefined);
+  // Redefines the encoders to `pose` (its heading on the encoders' resolution); returns the
+  // pose defined.
+  hal::Pose2 define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
+                         EventType type = EventType::kPoseDefined);
   void step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out);
   void reject(const Command& c, const char* why);
   void emit(const Event& e);

@@ -47,12 +47,14 @@ Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, Motio
     }
     mode_ = MotionMode::kBackingOff;
     backoff_from_ = odo.pose.translation();
+    backoff_started_us_ = odo.timestamp_us;
     *outcome = MotionOutcome::kBumped;
   }
 
   if (mode_ == MotionMode::kBackingOff) {
     const double backed = (odo.pose.translation() - backoff_from_).norm();
-    if (backed >= opt_.backoff_distance_m) {
+    const double backing_s = static_cast<double>(odo.timestamp_us - backoff_started_us_) * 1e-6;
+    if (backed >= opt_.backoff_distance_m || backing_s > opt_.backoff_timeout_s) {
       mode_ = MotionMode::kDriving;
     } else {
       v.translation_mps = -opt_.backoff_speed_mps;

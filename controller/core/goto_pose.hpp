@@ -23,6 +23,8 @@ struct MotionOptions {
   double goal_timeout_s = 180.0;        // a goal not reached in this time fails
   double backoff_distance_m = 0.20;     // how far to back away after a bump
   double backoff_speed_mps = 0.10;      // backing speed
+  double backoff_timeout_s = 4.0;       // backing that has not got clear by then (something
+                                        // behind the robot) ends, and driving resumes
   int max_bumps_per_goal = 6;           // a goal fails after this many bumps
 };
 
@@ -63,6 +65,7 @@ class GoToPose {
   std::uint64_t started_us_ = 0;
   int bumps_ = 0;
   hal::Vec2 backoff_from_;
+  std::uint64_t backoff_started_us_ = 0;
 };
 
 }  // namespace magellan::controller::core

@@ -41,6 +41,7 @@ void ControllerOptions::validate() const {
   check("motion.goal_timeout_s", motion.goal_timeout_s, 1.0, 1e6);
   check("motion.backoff_distance_m", motion.backoff_distance_m, 0.0, 2.0);
   check("motion.backoff_speed_mps", motion.backoff_speed_mps, 0.01, 2.0);
+  check("motion.backoff_timeout_s", motion.backoff_timeout_s, 0.1, 600.0);
   check("motion.max_bumps_per_goal", motion.max_bumps_per_goal, 1, 1000);
 }
 

@@ -16,6 +16,7 @@ const char* validate(const LocalizerOptions& o) {
     return "localizer |turret_scan_radps| must be below 10";
   if (o.min_free_evidence < 0 || o.min_occupied_evidence < 0)
     return "localizer evidence thresholds must be >= 0";
+  if (o.recovery_after < 0) return "localizer recovery_after must be >= 0";
   if (!(o.maturity_m > 0.05 && o.maturity_m < 100.0))
     return "localizer maturity_m must be in (0.05, 100)";
   if (const char* e = validate(o.registration)) return e;
@@ -106,18 +107,23 @@ bool Localizer::step(grid::EvidenceGrid& room, std::int64_t work_budget) {
     Slot& s = slots_[static_cast<std::size_t>(job_slot_)];
     s.state = SlotState::kRegistering;
     threshold(s.grid);
-    registration_.start(s.grid, room, s.origin);
+    const bool recovery = options_.recovery_after > 0 && rejected_in_row_ >= options_.recovery_after;
+    stats_.recoveries += recovery;
+    registration_.start(s.grid, room, s.origin, recovery);
   }
   if (registration_.step(work_budget) != match::SearchStatus::kDone) return false;
   Slot& s = slots_[static_cast<std::size_t>(job_slot_)];
   const RegistrationResult& r = registration_.result();
   if (r.accepted()) {
     ++stats_.accepted;
+    stats_.recovered += r.recovery;
+    rejected_in_row_ = 0;
     if (options_.adapt_map)
       stats_.adapted_cells += static_cast<std::uint64_t>(adapt_room_grid(
           room, s.grid, match::from_pose(r.found, room.resolution()), options_.adaptation));
   } else {
     ++stats_.rejected;
+    if (r.status != RegistrationStatus::kFeatureless) ++rejected_in_row_;
   }
   s.state = SlotState::kFree;  // discarded; the memory is reused by the next grid
   job_slot_ = -1;
@@ -154,6 +160,7 @@ std::uint64_t Localizer::state_hash() const {
     h.add(s.grid.state_hash());
   }
   h.add(job_slot_);
+  h.add(rejected_in_row_);
   h.add(next_start_);
   h.add(stats_.accepted);
   h.add(stats_.rejected);

@@ -31,6 +31,9 @@ struct LocalizerOptions {
   bool enabled = true;                // build and register short-term grids while driving
   double maturity_m = 96.0 * 0.0254;  // travel after which a grid is registered (96 in)
   RegistrationOptions registration;   // search bounds and acceptance thresholds
+  // Registrations rejected in a row (weak, ambiguous or failed) after which the next one
+  // searches the recovery bounds (RegistrationOptions::recovery_climb); 0: never.
+  int recovery_after = 3;
   // Sensor models of the short-term grids. Laser and IR only by default: grids from the sonar
   // ring of a moving robot (wide arcs, specular echoes) registered with a bias of several
   // inches against the swept room grids, and with the acceptance thresholds below none of
@@ -65,6 +68,8 @@ struct LocalizerStats {
   std::uint64_t rejected = 0;  // featureless, weak, ambiguous or failed
   std::uint64_t dropped = 0;   // grids discarded unregistered by a reset
   std::uint64_t adapted_cells = 0;
+  std::uint64_t recoveries = 0;     // registrations searched within the recovery bounds
+  std::uint64_t recovered = 0;      // ... and accepted
   double correction_sum_m = 0.0;    // sum of accepted corrections' translations at the robot
   double correction_sum_rad = 0.0;  // ... and of their |rotation|
 };
@@ -121,6 +126,7 @@ class Localizer {
   int job_slot_ = -1;
   double next_start_ = 0.0;  // odometry distance at which the next grid starts
   bool scheduled_ = false;   // next_start_ is set (false right after a reset)
+  int rejected_in_row_ = 0;  // registrations rejected since the last accepted one
   LocalizerStats stats_;
 };
 

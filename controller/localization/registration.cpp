@@ -2,14 +2,18 @@
 #include "controller/localization/registration.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "controller/match/cell_mapping.hpp"
+#include "controller/match/reference_score.hpp"
 
 namespace magellan::controller::localization {
 
 const char* validate(const RegistrationOptions& o) {
   if (const char* e = match::validate(o.climb)) return e;
+  if (const char* e = match::validate(o.recovery_climb)) return e;
+  if (o.centre_steps < 0 || o.centre_steps > 64) return "registration centre_steps must be in [0, 64]";
   if (o.evaluation_cost < 1) return "registration evaluation_cost must be >= 1";
   if (o.min_occupied_cells < 0 || o.min_score < 0 || o.min_occupied_agreement < 0)
     return "registration cell thresholds must be >= 0";
@@ -42,12 +46,14 @@ const RegistrationOptions& checked(const RegistrationOptions& o) {
 }  // namespace
 
 Registration::Registration(const RegistrationOptions& options)
-    : options_(checked(options)), climb_(options.climb) {}
+    : options_(checked(options)), climb_(options.climb), wide_(options.recovery_climb) {}
 
 void Registration::start(const grid::EvidenceGrid& short_term, const grid::EvidenceGrid& room,
-                         const hal::Pose2& origin) {
+                         const hal::Pose2& origin, bool recovery) {
   result_ = RegistrationResult{};
   result_.origin = origin;
+  result_.recovery = recovery;
+  recovery_ = recovery;
   short_term_ = &short_term;
   room_ = &room;
   status_ = match::SearchStatus::kDone;
@@ -56,7 +62,7 @@ void Registration::start(const grid::EvidenceGrid& short_term, const grid::Evide
     return;
   }
   // The initial transform is the grid origin's odometry pose in the room grid's frame.
-  if (!climb_.start(short_term, room, match::Metric::kKnownOnly,
+  if (!climb().start(short_term, room, match::Metric::kKnownOnly,
                     match::from_pose(origin, room.resolution()))) {
     result_.status = RegistrationStatus::kFailed;
     return;
@@ -66,39 +72,109 @@ void Registration::start(const grid::EvidenceGrid& short_term, const grid::Evide
 
 match::SearchStatus Registration::step(std::int64_t work_budget) {
   if (status_ != match::SearchStatus::kRunning) return status_;
-  // One extra evaluation's worth is kept for the overlap count at the end.
-  const std::int64_t evals = work_budget / options_.evaluation_cost;
-  if (evals < 1) return status_;
-  if (climb_.status() == match::SearchStatus::kRunning) {
-    climb_.step(evals - (evals > 1 ? 1 : 0));
-    if (climb_.status() != match::SearchStatus::kDone) return status_;
-    if (evals == 1) return status_;  // the overlap count takes the next slice
+  // Every score evaluation, and the overlap count at the end, costs one evaluation's worth.
+  std::int64_t left = work_budget / options_.evaluation_cost;
+  if (left < 1) return status_;
+  if (climb().status() == match::SearchStatus::kRunning) {
+    const std::int64_t before = climb().result().evaluations;
+    climb().step(left);
+    left -= climb().result().evaluations - before;
+    if (climb().status() != match::SearchStatus::kDone) return status_;
+    begin_centring();
   }
+  for (; centring_ && left > 0; --left) centre_step();
+  if (centring_ || left < 1) return status_;
   judge();
   status_ = match::SearchStatus::kDone;
   return status_;
 }
 
+void Registration::begin_centring() {
+  const match::MatchResult& m = climb().result();
+  best_t_ = centre_ = m.transform;
+  best_score_ = m.score;
+  centre_evaluations_ = 0;
+  axis_ = 0;
+  dir_ = 1;
+  k_ = lo_ = hi_ = 0;
+  centring_ = m.valid && options_.centre_steps > 0;
+}
+
+match::CellTransform Registration::along(int axis, double steps) const {
+  const match::HillClimbOptions& c = climb_options();
+  match::CellTransform t = centre_;
+  if (axis == 0) t.x += steps * c.min_step_m / room_->resolution();
+  else if (axis == 1) t.y += steps * c.min_step_m / room_->resolution();
+  else t.theta += steps * c.min_step_rad;
+  return t;
+}
+
+void Registration::centre_step() {
+  // Walks from the climb's answer along one axis at a time, in the finest steps, while the
+  // score stays at the best, and moves to the middle of that plateau (a higher score on the
+  // way becomes the new best and the plateau starts there).
+  ++k_;
+  const match::CellTransform t = along(axis_, dir_ * k_);
+  // The walk stays inside the search bounds.
+  const int s = inside(t) ? match::reference_score(*short_term_, *room_, t, match::Metric::kKnownOnly)
+                          : std::numeric_limits<int>::min();
+  ++centre_evaluations_;
+  bool go_on = k_ < options_.centre_steps;
+  if (s == std::numeric_limits<int>::min()) {
+    go_on = false;
+  } else if (s > best_score_) {
+    best_score_ = s;
+    lo_ = hi_ = dir_ * k_;
+  } else if (s == best_score_) {
+    (dir_ > 0 ? hi_ : lo_) = dir_ * k_;
+  } else {
+    go_on = false;
+  }
+  if (go_on) return;
+  k_ = 0;
+  if (dir_ > 0) {
+    dir_ = -1;
+    return;
+  }
+  centre_ = along(axis_, 0.5 * (lo_ + hi_));
+  dir_ = 1;
+  lo_ = hi_ = 0;
+  if (++axis_ == 3) {
+    best_t_ = centre_;
+    centring_ = false;
+  }
+}
+
+bool Registration::inside(const match::CellTransform& t) const {
+  const match::CellTransform initial = match::from_pose(result_.origin, room_->resolution());
+  const match::HillClimbOptions& c = climb_options();
+  constexpr double kSlack = 1e-9;
+  const double bound_xy = c.max_offset_m / room_->resolution() + kSlack;
+  return std::abs(t.x - initial.x) <= bound_xy && std::abs(t.y - initial.y) <= bound_xy &&
+         std::abs(t.theta - initial.theta) <= c.max_rotation_rad + kSlack;
+}
+
 bool Registration::at_bound(const match::CellTransform& t) const {
   const match::CellTransform initial = match::from_pose(result_.origin, room_->resolution());
-  const double bound_xy = options_.climb.max_offset_m / room_->resolution();
-  const double eps_xy = 0.5 * options_.climb.min_step_m / room_->resolution();
-  const double eps_th = 0.5 * options_.climb.min_step_rad;
+  const match::HillClimbOptions& c = climb_options();
+  const double bound_xy = c.max_offset_m / room_->resolution();
+  const double eps_xy = 0.5 * c.min_step_m / room_->resolution();
+  const double eps_th = 0.5 * c.min_step_rad;
   return std::abs(t.x - initial.x) >= bound_xy - eps_xy ||
          std::abs(t.y - initial.y) >= bound_xy - eps_xy ||
-         std::abs(t.theta - initial.theta) >= options_.climb.max_rotation_rad - eps_th;
+         std::abs(t.theta - initial.theta) >= c.max_rotation_rad - eps_th;
 }
 
 void Registration::judge() {
-  const match::MatchResult& m = climb_.result();
+  const match::MatchResult& m = climb().result();
   RegistrationResult& r = result_;
-  r.evaluations = m.evaluations + 1;
-  r.score = m.score;
-  r.margin = m.margin;
-  r.found = match::to_pose(m.transform, room_->resolution());
-  r.found.theta = hal::wrap_angle(m.transform.theta);
+  r.evaluations = m.evaluations + centre_evaluations_ + 1;
+  r.score = best_score_;
+  r.margin = m.has_runner_up ? best_score_ - m.runner_up_score : 0;
+  r.found = match::to_pose(best_t_, room_->resolution());
+  r.found.theta = hal::wrap_angle(best_t_.theta);
   r.correction = r.found * r.origin.inverse();
-  known_overlap(*short_term_, *room_, m.transform, &r.overlap, &r.occupied_agreement,
+  known_overlap(*short_term_, *room_, best_t_, &r.overlap, &r.occupied_agreement,
                 &r.occupied_overlap);
   r.occupied_fraction =
       r.occupied_overlap > 0 ? static_cast<double>(r.occupied_agreement) / r.occupied_overlap : 0.0;

@@ -13,9 +13,38 @@
 
 namespace magellan::controller::localization {
 
+inline match::HillClimbOptions paper_registration_climb() {
+  match::HillClimbOptions c;  // its defaults are the +-6 in / +-2 deg bounds of paper 2.4
+  // A strict climb: stepping sideways across a plateau moves to the first equal neighbour in
+  // a fixed order (+x before -x, +theta before -theta), which biased the heading of every
+  // registration the same way (stanford, people on, ideal odometry, 250 m: mean heading error
+  // -1.1 deg with sideways moves, -0.4 deg without).
+  c.sideways_moves = 0;
+  return c;
+}
+
+inline match::HillClimbOptions recovery_registration_climb() {
+  match::HillClimbOptions c = paper_registration_climb();
+  c.max_offset_m = 0.4572;                     // +-18 in
+  c.max_rotation_rad = hal::deg_to_rad(6.0);   // +-6 deg
+  c.initial_step_m = 2.0 * c.initial_step_m;   // two cells
+  c.initial_step_rad = hal::deg_to_rad(2.0);
+  return c;
+}
+
 struct RegistrationOptions {
-  // The paper's search; its defaults are the +-6 in / +-2 deg bounds of paper 2.4.
-  match::HillClimbOptions climb;
+  // The paper's search within +-6 in / +-2 deg (paper 2.4).
+  match::HillClimbOptions climb = paper_registration_climb();
+  // After `recovery_after` registrations in a row were rejected as weak, ambiguous or failed
+  // (not featureless), the pose error may exceed the paper's bounds; the next registration
+  // searches within these wider bounds instead, with the same acceptance tests.
+  match::HillClimbOptions recovery_climb = recovery_registration_climb();
+  // The score of nearest-cell matching is flat over a range of transforms around the best
+  // (a plateau a cell or a degree wide), and a climb stops at the plateau's near edge, on the
+  // side the pose error came from; odometry drifts one way, so the estimate lagged behind it
+  // by half a plateau. After the climb, the search walks up to this many of its finest steps
+  // each way along x, y and theta and takes the middle of the plateau. 0: off.
+  int centre_steps = 12;
   // Work units one per-cell reference evaluation costs against job_budget_per_tick (a 128 x
   // 128 reference evaluation costs about as much as this many bit-plane evaluations).
   std::int64_t evaluation_cost = 256;
@@ -69,6 +98,7 @@ struct RegistrationResult {
   double occupied_fraction = 0.0;  // occupied_agreement / occupied_overlap
   double agreement = 0.0;      // score / overlap
   std::int64_t evaluations = 0;
+  bool recovery = false;       // searched within the recovery bounds
   bool accepted() const {
     return status == RegistrationStatus::kAccepted || status == RegistrationStatus::kAtBound;
   }
@@ -84,8 +114,9 @@ class Registration {
   // Begins registering `short_term` (centred on `origin`, the odometry pose where it was
   // started, in the room frame) against `room` (centred on the room frame). The grids are
   // borrowed and must stay unchanged until the job is done.
+  // With `recovery`, the search uses recovery_climb's wider bounds.
   void start(const grid::EvidenceGrid& short_term, const grid::EvidenceGrid& room,
-             const hal::Pose2& origin);
+             const hal::Pose2& origin, bool recovery = false);
   // Spends at most `work_budget` work units; the result does not depend on the slicing.
   match::SearchStatus step(std::int64_t work_budget);
   bool running() const { return status_ == match::SearchStatus::kRunning; }
@@ -95,9 +126,26 @@ class Registration {
  private:
   void judge();
   bool at_bound(const match::CellTransform& t) const;
+  bool inside(const match::CellTransform& t) const;  // within the search bounds
+  void begin_centring();
+  void centre_step();
+  match::CellTransform along(int axis, double steps) const;
+
+  match::HillClimb& climb() { return recovery_ ? wide_ : climb_; }
+  const match::HillClimbOptions& climb_options() const {
+    return recovery_ ? options_.recovery_climb : options_.climb;
+  }
 
   RegistrationOptions options_;
   match::HillClimb climb_;
+  match::HillClimb wide_;
+  bool recovery_ = false;
+  // Centring on the plateau of the best score (see RegistrationOptions::centre_steps).
+  bool centring_ = false;
+  match::CellTransform centre_, best_t_;
+  int best_score_ = 0;
+  int axis_ = 0, dir_ = 1, k_ = 0, lo_ = 0, hi_ = 0;
+  std::int64_t centre_evaluations_ = 0;
   const grid::EvidenceGrid* short_term_ = nullptr;
   const grid::EvidenceGrid* room_ = nullptr;
   match::SearchStatus status_ = match::SearchStatus::kIdle;

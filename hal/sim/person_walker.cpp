@@ -9,13 +9,14 @@ PersonWalker::PersonWalker(const Person& person)
       speed_(std::max(0.0, person.speed_mps)),
       radius_(person.radius_m),
       pause_(std::max(0.0, person.pause_s)),
+      patience_(person.patience_s),
       loop_(person.loop) {
   if (path_.size() >= 2) progress_.next = 1;
 }
 
 int PersonWalker::successor(int v, int& direction) const {
   const int n = static_cast<int>(path_.size());
-  if (loop_) return (v + 1) % n;
+  if (loop_) return (v + direction + n) % n;
   if (direction > 0 && v == n - 1) direction = -1;
   if (direction < 0 && v == 0) direction = 1;
   return v + direction;
@@ -47,6 +48,19 @@ PersonWalker::Progress PersonWalker::propose(double dt) const {
     p.pause_left_s = pause_;
   }
   return p;
+}
+
+void PersonWalker::wait(double dt) {
+  waited_s_ += dt;
+  if (waited_s_ < patience_ || path_.size() < 2) return;
+  waited_s_ = 0.0;
+  // Walk the current edge the other way, from where the person stands.
+  Progress& p = progress_;
+  const double edge = (path_[static_cast<std::size_t>(p.next)] - path_[static_cast<std::size_t>(p.at)]).norm();
+  std::swap(p.at, p.next);
+  p.along_m = std::max(0.0, edge - p.along_m);
+  p.direction = -p.direction;
+  p.pause_left_s = 0.0;
 }
 
 Vec2 PersonWalker::position_of(const Progress& p) const {

@@ -1,5 +1,6 @@
 // People walking their paths in a simulated world (DESIGN.md section 10): along a polyline at
-// a constant speed, pausing at each vertex, round a closed loop or to the end and back.
+// a constant speed, pausing at each vertex, round a closed loop or to the end and back; one
+// kept waiting by the robot for longer than their patience turns round.
 #pragma once
 
 #include <vector>
@@ -29,7 +30,13 @@ class PersonWalker {
 
   // The progress after walking dt seconds from the current one (nothing changes).
   Progress propose(double dt) const;
-  void commit(const Progress& p) { progress_ = p; }
+  void commit(const Progress& p) {
+    progress_ = p;
+    waited_s_ = 0.0;
+  }
+  // The person could not take the proposed step (the robot is in the way) for dt seconds;
+  // once that has lasted the person's patience, they turn round and walk the path back.
+  void wait(double dt);
   Vec2 position() const { return position_of(progress_); }
   Vec2 position_of(const Progress& p) const;
   double radius_m() const { return radius_; }
@@ -42,6 +49,8 @@ class PersonWalker {
   double speed_ = 0.0;
   double radius_ = 0.0;
   double pause_ = 0.0;
+  double patience_ = 0.0;
+  double waited_s_ = 0.0;
   bool loop_ = false;
   Progress progress_;
 };

@@ -87,14 +87,22 @@ void Simulator::write(const hal::CommandFrame& command) {
 }
 
 void Simulator::advance() {
+  // A definition sets an encoder's count; the shaft keeps its place between two counts, so
+  // the part of a count it had turned through stays (a real encoder loses nothing more than
+  // its resolution, and the turret's angle on the base does not wander with definitions).
+  // (Kept a hair inside half a count, so the defined value still reads back as defined.)
+  auto part = [](double v, double unit) {
+    const double f = v / unit - std::round(v / unit);
+    return std::clamp(f, -0.4999, 0.4999) * unit;
+  };
   if (command_.define_position) {
-    enc_x_ = command_.define_x_m;
-    enc_y_ = command_.define_y_m;
+    enc_x_ = command_.define_x_m + part(enc_x_, nomad::kMetresPerIn10);
+    enc_y_ = command_.define_y_m + part(enc_y_, nomad::kMetresPerIn10);
     command_.define_position = false;
   }
   if (command_.define_angle) {
-    enc_steer_ = command_.define_steering_rad;
-    enc_turret_ = command_.define_turret_rad;
+    enc_steer_ = command_.define_steering_rad + part(enc_steer_, nomad::kRadPerDeg10);
+    enc_turret_ = command_.define_turret_rad + part(enc_turret_, nomad::kRadPerDeg10);
     command_.define_angle = false;
   }
   const double dt = robot_.period_s() / cfg_.physics_substeps;
@@ -119,8 +127,12 @@ void Simulator::step_people(double dt) {
     const PersonWalker::Progress next = w.propose(dt);
     const double before = length(w.position() - robot);
     const double after = length(w.position_of(next) - robot);
-    // Someone about to walk into the robot stops and waits for it to move.
-    if (after < robot_.base.radius_m + w.radius_m() + kPersonClearance && after < before) continue;
+    // Someone about to walk into the robot stops and waits for it to move; kept waiting past
+    // their patience, they turn round.
+    if (after < robot_.base.radius_m + w.radius_m() + kPersonClearance && after < before) {
+      w.wait(dt);
+      continue;
+    }
     w.commit(next);
     people_state_[i] = w.state();
   }

@@ -74,6 +74,8 @@ struct Person {
   double radius_m = 0.25;
   double pause_s = 0.0;  // pause at each path vertex
   bool loop = false;
+  // A person the robot keeps waiting this long turns round and walks the path back.
+  double patience_s = 4.0;
 };
 
 struct Task {

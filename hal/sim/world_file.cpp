@@ -249,7 +249,8 @@ class Parser {
   }
 
   void person(const toml::table& t) {
-    r_.only_keys(t, {"name", "path", "speed", "radius", "pause", "loop"}, "[[person]]");
+    r_.only_keys(t, {"name", "path", "speed", "radius", "pause", "loop", "patience"},
+                 "[[person]]");
     Person p;
     p.name = r_.string(t, "name");
     unique(w_.people, p.name, t, "person");
@@ -259,6 +260,7 @@ class Parser {
     p.radius_m = r_.number_in_or(t, "radius", 0.05, 1.0, 0.25);
     p.pause_s = r_.number_in_or(t, "pause", 0.0, 3600.0, 0.0);
     p.loop = r_.boolean_or(t, "loop", false);
+    p.patience_s = r_.number_in_or(t, "patience", 0.1, 3600.0, 4.0);
     const std::size_t legs = p.loop && pts.size() > 2 ? pts.size() : pts.size() - 1;
     for (std::size_t i = 0; i < legs; ++i) {
       const Segment leg{pts[i].first, pts[(i + 1) % pts.size()].first};

@@ -66,8 +66,8 @@ void build(Scenario& s, hal::Rng& rng, bool sonar = false) {
 }
 
 RegistrationResult run(Registration& r, const EvidenceGrid& st, const EvidenceGrid& room,
-                       const hal::Pose2& initial, std::int64_t budget) {
-  r.start(st, room, initial);
+                       const hal::Pose2& initial, std::int64_t budget, bool recovery = false) {
+  r.start(st, room, initial, recovery);
   int calls = 0;
   while (r.step(budget) != SearchStatus::kDone) REQUIRE(++calls < 100000);
   return r.result();
@@ -122,6 +122,32 @@ TEST_CASE("registration recovers offsets up to 6 in and 2 deg within a cell and 
     }
   }
   CHECK(accepted >= 6);
+}
+
+TEST_CASE("an error beyond the paper's bounds is found within the recovery bounds", "[integration]") {
+  hal::Rng rng(21);
+  Registration reg(RegistrationOptions{});
+  const double errors[][3] = {{0.33, -0.2, 3.5}, {-0.25, 0.3, -4.0}, {0.0, 0.38, 2.5}, {-0.3, -0.3, 5.0}};
+  int recovered = 0;
+  for (int i = 0; i < 4; ++i) {
+    Scenario s;
+    build(s, rng);
+    const hal::Pose2 initial{s.origin.x + errors[i][0], s.origin.y + errors[i][1],
+                             hal::wrap_angle(s.origin.theta + hal::deg_to_rad(errors[i][2]))};
+    // The paper's +-6 in / +-2 deg cannot reach the truth from there.
+    const RegistrationResult paper = run(reg, s.short_term, s.room, initial, 1 << 20);
+    CHECK(!paper.recovery);
+    CHECK(std::hypot(paper.found.x - s.origin.x, paper.found.y - s.origin.y) > 0.05);
+    const RegistrationResult wide = run(reg, s.short_term, s.room, initial, 1 << 20, true);
+    INFO("error " << i << ": " << to_string(wide.status) << " score " << wide.score);
+    CHECK(wide.recovery);
+    if (!wide.accepted()) continue;
+    ++recovered;
+    CHECK(std::abs(wide.found.x - s.origin.x) <= kRes);
+    CHECK(std::abs(wide.found.y - s.origin.y) <= kRes);
+    CHECK(std::abs(hal::wrap_angle(wide.found.theta - s.origin.theta)) <= hal::deg_to_rad(1.0));
+  }
+  CHECK(recovered >= 3);
 }
 
 TEST_CASE("registration does not depend on how the job is sliced", "[integration]") {

@@ -125,6 +125,35 @@ TEST_CASE("a person blocks the robot like a wall, and waits rather than walk int
   CHECK(sim2.truth().pose.x == 0.0);  // and did not push the robot
 }
 
+TEST_CASE("a person kept waiting by the robot turns round after their patience", "[unit]") {
+  const auto r = robot();
+  for (const bool loop : {false, true}) {
+    World w;
+    Person q;
+    q.name = "walker";
+    q.path = loop ? std::vector<Vec2>{{4.0, 0.0}, {-4.0, 0.0}, {-4.0, 3.0}, {4.0, 3.0}}
+                  : std::vector<Vec2>{{4.0, 0.0}, {-4.0, 0.0}};
+    q.loop = loop;
+    q.speed_mps = 1.0;
+    q.patience_s = 3.0;
+    w.people.push_back(q);
+    Simulator sim(w, r, SimConfig{}, 1);
+    // Walking at the robot from x = 4, the person reaches it after about 3.5 s.
+    auto gap = [&] { return (sim.people()[0].position - sim.truth().pose.translation()).norm(); };
+    int waited = 0;
+    for (int k = 0; k < 90; ++k) {
+      sim.advance();
+      waited += gap() < r.base.radius_m + q.radius_m + 0.06;
+    }
+    INFO("loop " << loop);
+    // Waiting, for about the patience, then walking back the way they came (2.5 s of it).
+    CHECK(waited >= 25);
+    CHECK(waited <= 35);
+    CHECK(sim.people()[0].position.x > 2.0);
+    CHECK(gap() > 1.5);
+  }
+}
+
 TEST_CASE("people walk their paths: loops, back and forth, pauses", "[unit]") {
   Person loop;
   loop.path = {{0, 0}, {2, 0}, {2, 1}};

@@ -125,6 +125,35 @@ TEST_CASE("define_position and define_angle set the encoders at the start of the
   CHECK(std::hypot(d, e) > 0.1);
 }
 
+TEST_CASE("redefining the encoders again and again keeps the turret's angle on the base", "[unit]") {
+  const auto r = robot();
+  Simulator sim(empty_world(), r, SimConfig{}, 1);
+  auto relative_error_deg = [&] {
+    const hal::SensorFrame& f = sim.read();
+    const double enc = hal::wrap_angle(f.encoder_turret_rad - f.encoder_steering_rad);
+    const double tru = hal::wrap_angle(sim.truth().turret_rad - sim.truth().pose.theta);
+    return hal::rad_to_deg(hal::wrap_angle(enc - tru));
+  };
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    // Turning and scanning at rates that leave the encoders between counts.
+    hal::CommandFrame c = drive(0.2, hal::deg_to_rad(7.3), hal::deg_to_rad(41.7));
+    if (k % 7 == 6) {
+      // As localization does: both angles moved by the same correction, the turret's angle on
+      // the base as the encoders read it.
+      const hal::SensorFrame& f = sim.read();
+      c.define_angle = true;
+      c.define_steering_rad = f.encoder_steering_rad + hal::deg_to_rad(0.3);
+      c.define_turret_rad = f.encoder_turret_rad + hal::deg_to_rad(0.3);
+    }
+    sim.write(c);
+    sim.advance();
+    worst = std::max(worst, std::abs(relative_error_deg()));
+  }
+  // Within what reading the two encoders can lose (a count each), after 428 definitions.
+  CHECK(worst <= 0.1 + 1e-9);
+}
+
 TEST_CASE("place_robot sets the truth and stops the robot, encoders keep counting", "[unit]") {
   Simulator sim(box_world(8, 8), robot(), SimConfig{}, 1);
   run(sim, drive(0.4), 10);
