@@ -68,6 +68,23 @@ void BM_RegisterMatureGrid(benchmark::State& state) {
 }
 BENCHMARK(BM_RegisterMatureGrid)->Unit(benchmark::kMillisecond);
 
+// The recovery search (+-18 in / +-6 deg) the localizer falls back on after rejections.
+void BM_RegisterRecoverySearch(benchmark::State& state) {
+  Registration reg(RegistrationOptions{});
+  std::size_t i = 0;
+  std::int64_t evaluations = 0, runs = 0;
+  for (auto _ : state) {
+    const Case& c = cases()[i++ % cases().size()];
+    reg.start(c.short_term, c.room, c.initial, true);
+    while (reg.step(std::int64_t{1} << 40) != controller::match::SearchStatus::kDone) {}
+    benchmark::DoNotOptimize(reg.result().score);
+    evaluations += reg.result().evaluations;
+    ++runs;
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations) / static_cast<double>(runs);
+}
+BENCHMARK(BM_RegisterRecoverySearch)->Unit(benchmark::kMillisecond);
+
 // The same, sliced as the controller slices it: one step per tick of the default budget.
 void BM_RegisterSlicedPerTick(benchmark::State& state) {
   Registration reg(RegistrationOptions{});

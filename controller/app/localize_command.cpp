@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "controller/app/commands.hpp"
+#include "controller/app/map_db.hpp"
 #include "controller/app/report.hpp"
 #include "controller/app/teaching.hpp"
 #include "hal/rng.hpp"
@@ -36,6 +37,7 @@ struct LocalizeArgs {
   std::uint64_t seed = 1;
   std::string json;
   std::string csv;
+  std::string db = "magellan.db";
 };
 
 // Half the width of the clear corridor a random leg needs.
@@ -116,11 +118,15 @@ struct Sample {
   double distance_m;
   double trans_err_m;
   double heading_err_deg;  // estimate minus truth, signed
+  int room;                // the controller's active room (index into its map)
 };
 
 struct RunResult {
   std::vector<Sample> samples;
   std::uint64_t accepted = 0, rejected = 0, goals_failed = 0, bumps = 0;
+  std::uint64_t recoveries = 0, recovered = 0, adapted_cells = 0;
+  bool loaded = false;  // the map came from --db
+  std::vector<std::string> rooms;  // the controller's room names, by index
   double correction_mean_m = 0.0;
   double distance_m = 0.0;
   double seconds = 0.0;
@@ -135,7 +141,9 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   options.localization.adapt_map = a.adapt == "on";
   controller::core::Controller ctl(robot, options);
   Host host(simulator, ctl);
-  {
+  RunResult res;
+  res.loaded = load_taught_map(a.db, world, ctl);
+  if (!res.loaded) {
     Progress progress(std::string("teaching ") + world.name, 1000);
     teach_world(simulator, ctl, host, [&](int d, int t) { progress.update(static_cast<std::uint64_t>(d * 1000 / t)); });
   }
@@ -188,7 +196,6 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   };
   send();
 
-  RunResult res;
   double correction_sum = 0.0;
   const std::uint64_t max_ticks = static_cast<std::uint64_t>(a.distance_m / 0.05 / robot.period_s()) + 10000;
   Progress progress(localize ? "continuous localization" : "dead reckoning",
@@ -217,22 +224,34 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
     const hal::Pose2& est = s.odometry.pose;
     const double d = simulator.stats().distance_m;
     res.samples.push_back({d, std::hypot(est.x - truth.x, est.y - truth.y),
-                           hal::rad_to_deg(hal::wrap_angle(est.theta - truth.theta))});
+                           hal::rad_to_deg(hal::wrap_angle(est.theta - truth.theta)), s.active_room});
     progress.update(static_cast<std::uint64_t>(d));
     if (d >= a.distance_m) break;
   }
   res.distance_m = simulator.stats().distance_m;
   res.seconds = static_cast<double>(ctl.snapshot().ticks) * robot.period_s();
   res.correction_mean_m = res.accepted ? correction_sum / static_cast<double>(res.accepted) : 0.0;
+  for (int i = 0; i < ctl.map().room_count(); ++i) res.rooms.emplace_back(ctl.map().room(i).name.view());
+  const controller::localization::LocalizerStats& ls = ctl.localizer().stats();
+  res.recoveries = ls.recoveries;
+  res.recovered = ls.recovered;
+  res.adapted_cells = ls.adapted_cells;
+  // What the map learned outlives the run: the adapted room grids go back to the database.
+  if (localize && options.localization.adapt_map && res.loaded)
+    save_room_grids(a.db, world, a.seed, "localize --adapt on", ctl);
   return res;
 }
 
 toml::table run_json(const RunResult& r, const Summary& te, const Summary& he) {
-  return toml::table{{"trans_err_m", toml::table{{"mean", te.mean}, {"p95", te.p95}, {"max", te.max}}},
+  const double end = r.samples.empty() ? 0.0 : r.samples.back().trans_err_m;
+  return toml::table{{"trans_err_m", toml::table{{"mean", te.mean}, {"p95", te.p95}, {"max", te.max}, {"end", end}}},
                      {"trans_err_in_mean", te.mean * kInchesPerMetre},
                      {"heading_err_deg", toml::table{{"mean", he.mean}, {"max", he.max}}},
                      {"registrations_accepted", static_cast<std::int64_t>(r.accepted)},
                      {"registrations_rejected", static_cast<std::int64_t>(r.rejected)},
+                     {"recovery_searches", static_cast<std::int64_t>(r.recoveries)},
+                     {"recovery_searches_accepted", static_cast<std::int64_t>(r.recovered)},
+                     {"adapted_cells", static_cast<std::int64_t>(r.adapted_cells)},
                      {"correction_mean_m", r.correction_mean_m},
                      {"distance_m", r.distance_m},
                      {"goals_failed", static_cast<std::int64_t>(r.goals_failed)}};
@@ -268,27 +287,38 @@ void run_localize(const LocalizeArgs& a) {
   both("translation error mean, in", cte.mean * kInchesPerMetre, dte.mean * kInchesPerMetre, 1);
   both("translation error p95, in", cte.p95 * kInchesPerMetre, dte.p95 * kInchesPerMetre, 1);
   both("translation error max, in", cte.max * kInchesPerMetre, dte.max * kInchesPerMetre, 1);
+  const double end_cl = cl.samples.empty() ? 0.0 : cl.samples.back().trans_err_m;
+  const double end_dr = dr.samples.empty() ? 0.0 : dr.samples.back().trans_err_m;
+  both("translation error at the end, in", end_cl * kInchesPerMetre, end_dr * kInchesPerMetre, 1);
   both("heading error mean, deg", che.mean, dhe.mean, 2);
   both("heading error max, deg", che.max, dhe.max, 2);
   t.row({"registrations accepted / rejected",
          std::to_string(cl.accepted) + " / " + std::to_string(cl.rejected),
          std::to_string(dr.accepted) + " / " + std::to_string(dr.rejected)});
+  t.row({"recovery searches (accepted)",
+         std::to_string(cl.recoveries) + " (" + std::to_string(cl.recovered) + ")", "-"});
   t.row({"mean correction, in", fixed(cl.correction_mean_m * kInchesPerMetre, 2), "-"});
+  if (a.adapt == "on") t.row({"room grid cells adapted", std::to_string(cl.adapted_cells), "-"});
   both("distance driven, m", cl.distance_m, dr.distance_m, 1);
   t.row({"goals failed (retried)", std::to_string(cl.goals_failed), std::to_string(dr.goals_failed)});
   std::cout << t.render();
+  if (a.adapt == "on")
+    std::cout << (cl.loaded ? "adapted room grids written to " + a.db + "\n"
+                            : "the map was taught in memory (" + a.db +
+                                  " holds none): the adapted room grids were not kept\n");
 
   if (!a.csv.empty()) {
     std::ofstream f(a.csv);
     if (!f) throw std::runtime_error("cannot write " + a.csv);
-    f << "mode,distance_m,trans_err_m,trans_err_in,heading_err_deg\n";  // heading: estimate - truth
+    f << "mode,distance_m,trans_err_m,trans_err_in,heading_err_deg,room\n";  // heading: estimate - truth
     auto rows = [&](const char* mode, const RunResult& r) {
       double next = 0.0;
       for (const Sample& s : r.samples) {
         if (s.distance_m < next) continue;
         next = s.distance_m + 0.5;
         f << mode << ',' << s.distance_m << ',' << s.trans_err_m << ','
-          << s.trans_err_m * kInchesPerMetre << ',' << s.heading_err_deg << '\n';
+          << s.trans_err_m * kInchesPerMetre << ',' << s.heading_err_deg << ','
+          << r.rooms[static_cast<std::size_t>(s.room)] << '\n';
       }
     };
     rows("cl", cl);
@@ -324,6 +354,10 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--adapt", args->adapt, "Map adaptation: fuse accepted short-term grids into the room grid")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", args->seed, "Seed of the simulator and of the route")->capture_default_str();
+  cmd->add_option("--db", args->db,
+                  "Load the taught map from this database when it exists (else teach in memory); "
+                  "with --adapt on the adapted room grids are written back to it")
+      ->capture_default_str();
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
   cmd->add_option("--csv", args->csv, "Write the error against distance travelled as CSV to this file");
   cmd->callback([args] { run_localize(*args); });

@@ -107,6 +107,25 @@ void TeachingWriter::finish(const controller::core::Controller& ctl) {
   batch.commit();
 }
 
+void save_room_grids(const std::string& db_path, const sim::World& world, std::uint64_t seed,
+                     const std::string& options, const controller::core::Controller& ctl) {
+  storage::Database db(db_path, storage::OpenMode::kReadWrite);
+  storage::MapStore maps(db);
+  if (!maps.has_map()) throw std::runtime_error(db_path + ": holds no taught map to update");
+  storage::Batch batch(db);
+  storage::RunStore(db).start_run(
+      storage::RunRecord{0, utc_now(), world.name, seed, MAGELLAN_VERSION, options});
+  const controller::core::WorldMap& map = ctl.map();
+  for (int i = 0; i < map.room_count(); ++i) {
+    const auto& room = map.room(i);
+    if (!maps.read_room(std::string(room.name.view())))
+      throw std::runtime_error(db_path + ": has no room '" + std::string(room.name.view()) + "'");
+    maps.write_room(storage::RoomRecord{std::string(room.name.view()), "",
+                                        storage::to_record(room.grid, "room", {})});
+  }
+  batch.commit();
+}
+
 void save_taught_map(const std::string& db_path, bool replace, const sim::World& world,
                      std::uint64_t seed, const std::string& options,
                      const controller::core::Controller& ctl) {

@@ -46,6 +46,12 @@ class TeachingWriter {
   std::unique_ptr<Impl> impl_;
 };
 
+// Writes every room grid of the controller's map over the stored one (the grids continuous
+// localization adapted), with a run record, in one transaction. The database must hold the
+// map the controller loaded.
+void save_room_grids(const std::string& db_path, const sim::World& world, std::uint64_t seed,
+                     const std::string& options, const controller::core::Controller& ctl);
+
 // Writes the controller's taught map (rooms, places, transforms, links) to db_path in one
 // transaction, with a run record. Refuses to overwrite a stored map unless replace.
 void save_taught_map(const std::string& db_path, bool replace, const sim::World& world,

@@ -60,10 +60,8 @@ hal::Pose2 Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal
                                    EventType type) {
   // The encoder frame is the pose estimate: redefine the encoders (paper 2.4). The turret
   // keeps its angle relative to the base. Both angles are defined on the encoders' own
-  // resolution, so that the base takes the heading exactly as asked and the relative angle
-  // survives: rounding the two separately changed it by up to one count per definition, a
-  // random walk that over hundreds of corrections left the turret -- and so every range --
-  // most of a degree off the base (stanford, ideal odometry: +0.7 deg after teaching).
+  // resolution, the relative angle as the encoders read it, so that rounding in the backend
+  // cannot change the turret's angle on the base (an error there turns every range).
   const OdometryState& o = odometry_.state();
   const double q = robot_.base.angle_resolution_rad;
   auto snap = [q](double a) { return q > 0.0 ? std::round(a / q) * q : a; };

@@ -34,15 +34,17 @@ struct LocalizerOptions {
   // Registrations rejected in a row (weak, ambiguous or failed) after which the next one
   // searches the recovery bounds (RegistrationOptions::recovery_climb); 0: never.
   int recovery_after = 3;
-  // Sensor models of the short-term grids. Laser and IR only by default: grids from the sonar
-  // ring of a moving robot (wide arcs, specular echoes) registered with a bias of several
-  // inches against the swept room grids, and with the acceptance thresholds below none of
-  // them was accepted (`magellan localize`, ncarai, 300 m: 0 of 300); sonar stays selectable.
+  // Sensor models of the short-term grids. Laser and IR only by default: grids with the sonar
+  // ring of a moving robot (wide arcs, specular echoes) registered badly against the swept
+  // room grids (`magellan localize --distance 1000`, seed 1: mean error over 20 in on both
+  // worlds with sonar, against 2.2 in on ncarai and 3.0 in on stanford without); sonar stays
+  // selectable.
   grid::SensorFuserOptions fusion = laser_and_ir();
   // Before registration, short-term cells with less evidence than this (|log-odds - prior|,
   // 100 per nat) are set back to the prior, so that they do not score: a moving robot's
-  // sonar cones leave many weakly free or weakly occupied cells that say little.
+  // sonar cones leave many weakly free or weakly occupied cells that say little. 0: all score.
   int min_free_evidence = 0;
+  int min_occupied_evidence = 0;
   // Turret rate while the base drives (rad/s, the sign its direction; 0: the turret follows
   // the steering). Turning the turret sweeps the narrow laser around, so a short-term grid
   // sees walls on every side instead of a 10 degree strip ahead. Base motion is unaffected
@@ -52,10 +54,11 @@ struct LocalizerOptions {
   // a correction averages over successive registrations instead of taking each one's noise.
   double translation_gain = 1.0;
   double rotation_gain = 1.0;
-  int min_occupied_evidence = 0;
   // Fuse accepted short-term grids into the room grid (`magellan localize --adapt on`). Off
-  // by default: on the unchanged ncarai layout over 1000 m it raised the mean error from 2.4
-  // to 3.8 in and the mean heading error from 0.75 to 2.4 deg.
+  // by default: over 1000 m, seeds 1-3, it left the error on unchanged layouts as it was
+  // (mean 2.2 -> 2.3 in on ncarai, 3.1 -> 2.9 in on stanford) and on stanford's rearranged
+  // layout helped in two runs of three (mean 2.8 -> 2.5 and 6.7 -> 3.5 in) and hurt in one
+  // (2.5 -> 7.4 in): a map that takes in a misregistered grid can follow it astray.
   bool adapt_map = false;
   MapAdaptationOptions adaptation;
 };

@@ -14,6 +14,22 @@ const char* validate(const MapAdaptationOptions& o) {
   return nullptr;
 }
 
+namespace {
+
+// Whether any cell of g within one cell of (x, y) (itself included) is occupied.
+bool occupied_near(const grid::EvidenceGrid& g, int x, int y) {
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int cx = x + dx, cy = y + dy;
+      if (cx >= 0 && cy >= 0 && cx < g.width() && cy < g.height() &&
+          g.state(cx, cy) == grid::CellState::kOccupied)
+        return true;
+    }
+  return false;
+}
+
+}  // namespace
+
 int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_term,
                     const match::CellTransform& t, const MapAdaptationOptions& o) {
   const match::Rotation rot(t.theta);
@@ -29,6 +45,19 @@ int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_te
         continue;
       const int s = short_term.log_odds(sx, sy);
       if (std::abs(s - prior) < o.min_evidence) continue;
+      // Nothing changes at an edge the two grids share: a registration a fraction of a cell
+      // off would otherwise move every wall a little with each pass -- thickening, thinning,
+      // drifting -- while nothing in the room moved. Occupied cells the pass confirms stay as
+      // they are; free space it confirms away from any wall grows surer, so that a person
+      // seen in one pass is washed out by the next.
+      const grid::CellState seen = short_term.state(sx, sy);
+      const grid::CellState held = room.state(jx, jy);
+      if (seen == grid::CellState::kOccupied) {
+        if (held == grid::CellState::kOccupied || occupied_near(room, jx, jy)) continue;
+      } else if (occupied_near(short_term, sx, sy) ||
+                 (held == grid::CellState::kFree && occupied_near(room, jx, jy))) {
+        continue;
+      }
       const int r = room.log_odds(jx, jy);
       int d = static_cast<int>(std::lround(o.weight * (s - r)));
       d = d > o.max_step ? o.max_step : d < -o.max_step ? -o.max_step : d;

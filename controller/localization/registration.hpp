@@ -16,9 +16,8 @@ namespace magellan::controller::localization {
 inline match::HillClimbOptions paper_registration_climb() {
   match::HillClimbOptions c;  // its defaults are the +-6 in / +-2 deg bounds of paper 2.4
   // A strict climb: stepping sideways across a plateau moves to the first equal neighbour in
-  // a fixed order (+x before -x, +theta before -theta), which biased the heading of every
-  // registration the same way (stanford, people on, ideal odometry, 250 m: mean heading error
-  // -1.1 deg with sideways moves, -0.4 deg without).
+  // a fixed order (+x before -x, +theta before -theta), which biases every registration the
+  // same way; the plateau is centred after the climb instead (centre_steps).
   c.sideways_moves = 0;
   return c;
 }

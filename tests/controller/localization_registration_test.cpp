@@ -163,6 +163,17 @@ TEST_CASE("registration does not depend on how the job is sliced", "[integration
   CHECK(sliced.score == whole.score);
   CHECK(sliced.status == whole.status);
   CHECK(sliced.evaluations == whole.evaluations);
+  // Seven evaluations per call: no call spends more, in the paper's bounds or the recovery's.
+  for (const bool recovery : {false, true}) {
+    const RegistrationResult one = run(reg, s.short_term, s.room, initial, 1 << 30, recovery);
+    reg.start(s.short_term, s.room, initial, recovery);
+    std::int64_t calls = 1;
+    while (reg.step(7 * 256) != SearchStatus::kDone) ++calls;
+    CHECK(reg.result().found == one.found);
+    CHECK(reg.result().evaluations == one.evaluations);
+    CHECK(7 * calls >= one.evaluations);
+    CHECK(7 * (calls - 1) < one.evaluations);  // and each call but the last used its budget
+  }
   // A budget below one evaluation's cost makes no progress and never overruns.
   reg.start(s.short_term, s.room, initial);
   CHECK(reg.step(255) == SearchStatus::kRunning);
