@@ -75,6 +75,7 @@ void load_map(const MapRecord& m, const std::vector<LinkRecord>& links, cc::Worl
     const int i = map.add_room(r.name, &why);
     need(i >= 0, "room '" + r.name + "'");
     load_grid(r.grid, map.room(i).grid, "room '" + r.name + "'");
+    map.room(i).mapped = map.room(i).grid.count(cg::CellState::kOccupied) > 0;
   }
   for (const PlaceRecord& p : m.places) {
     const int i = map.add_place(p.name, map.find_room(p.room), p.pose_in_room, &why);

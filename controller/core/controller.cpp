@@ -198,6 +198,7 @@ void Controller::finish_sweep() {
   switch (sweep_purpose_) {
     case SweepPurpose::kRoomViewpoint: {
       ++map_.room(sweep_target_).viewpoints;
+      map_.room(sweep_target_).mapped = true;
       Event e = event(EventType::kViewpointAdded, sweep_command_.id);
       e.room = sweep_target_;
       emit(e);
@@ -251,7 +252,7 @@ void Controller::step_recognition() {
 
 void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out) {
   const int room = snap_.active_room;
-  if (room < 0 || map_.room(room).viewpoints == 0) return;  // no room grid to register on
+  if (room < 0 || !map_.room(room).mapped) return;  // no room grid to register on
   localizer_.fuse(odometry_.state(), frame);
   // One encoder definition per period: a command's definition this tick goes first.
   if (out.define_position || out.define_angle) return;

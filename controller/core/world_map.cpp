@@ -48,6 +48,7 @@ int WorldMap::add_room(std::string_view name, const char** why) {
   r.name = Name(name);
   r.grid.clear();
   r.viewpoints = 0;
+  r.mapped = false;
   return room_count_++;
 }
 
@@ -131,6 +132,7 @@ std::uint64_t WorldMap::state_hash() const {
   for (int i = 0; i < room_count_; ++i) {
     h.add_bytes(rooms_[i].name.c_str(), rooms_[i].name.view().size());
     h.add(rooms_[i].grid.state_hash());
+    h.add(static_cast<int>(rooms_[i].mapped));
   }
   for (int i = 0; i < place_count_; ++i) {
     const Place& p = places_[i];

@@ -19,7 +19,8 @@ namespace magellan::controller::core {
 struct Room {
   Name name;
   grid::EvidenceGrid grid;  // centred on the room frame's origin, axes along the frame's
-  int viewpoints = 0;       // sweeps fused into the grid
+  int viewpoints = 0;       // sweeps fused into the grid since start-up
+  bool mapped = false;      // the grid holds a map: swept here, or loaded from storage
 };
 
 struct Place {
