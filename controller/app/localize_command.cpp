@@ -1,4 +1,4 @@
-// `magellan localize`: teaches the world, starts the robot at a known pose and drives random
+// `magellan localize`: teaches the world (or loads its map from --db), starts the robot at a known pose and drives random
 // waypoints through the rooms for a given distance -- crossing between rooms through their
 // doorways and announcing each room change by name, as navigation does when it traverses a
 // gateway link -- twice from the same seed: with continuous localization (paper 2.4) and
@@ -274,6 +274,8 @@ void run_localize(const LocalizeArgs& a) {
   stats(cl, &cte, &che);
   stats(dr, &dte, &dhe);
 
+  std::cout << (cl.loaded ? "map loaded from " + a.db : std::string("map taught in memory"))
+            << '\n';
   std::cout << "magellan localize: world " << world.name << ", layout "
             << (a.layout.empty() ? "as taught" : a.layout) << ", adapt " << a.adapt << ", seed "
             << a.seed << ", people on, " << fixed(cl.distance_m, 1) << " m driven\n\n";
@@ -344,9 +346,10 @@ void add_localize_command(CLI::App& app) {
   auto args = std::make_shared<LocalizeArgs>();
   CLI::App* cmd = app.add_subcommand(
       "localize",
-      "Teach the world, then drive random waypoints through its rooms (people walking) twice\n"
-      "from the same seed -- with continuous localization and with dead reckoning alone -- and\n"
-      "report the pose error against the simulated truth.");
+      "Teach the world (or load its map from --db), then drive random waypoints through its\n"
+      "rooms, crossing doorways, with people walking, twice from the same seed -- with\n"
+      "continuous localization (short-term grids registered on the room grids, paper 2.4) and\n"
+      "with dead reckoning alone -- and report the pose error against the simulated truth.");
   cmd->add_option("--world", args->world, "World file, or a built-in world: ncarai, stanford")->capture_default_str();
   cmd->add_option("--distance", args->distance_m, "Distance to drive, metres")
       ->capture_default_str()->check(CLI::Range(1.0, 1e6));
