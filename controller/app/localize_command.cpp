@@ -34,6 +34,7 @@ struct LocalizeArgs {
   double distance_m = 200.0;
   std::string layout;
   std::string adapt = "off";
+  std::string learn_scale = "off";
   std::uint64_t seed = 1;
   std::string json;
   std::string csv;
@@ -125,6 +126,7 @@ struct RunResult {
   std::vector<Sample> samples;
   std::uint64_t accepted = 0, rejected = 0, goals_failed = 0, bumps = 0;
   std::uint64_t recoveries = 0, recovered = 0, adapted_cells = 0;
+  double translation_scale = 1.0;  // learned by continuous localization
   bool loaded = false;  // the map came from --db
   std::vector<std::string> rooms;  // the controller's room names, by index
   double correction_mean_m = 0.0;
@@ -139,6 +141,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   controller::core::ControllerOptions options;
   options.localization.enabled = localize;
   options.localization.adapt_map = a.adapt == "on";
+  if (a.learn_scale == "on") options.localization.scale_gain = 0.05;
   controller::core::Controller ctl(robot, options);
   Host host(simulator, ctl);
   RunResult res;
@@ -234,6 +237,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   for (int i = 0; i < ctl.map().room_count(); ++i) res.rooms.emplace_back(ctl.map().room(i).name.view());
   const controller::localization::LocalizerStats& ls = ctl.localizer().stats();
   res.recoveries = ls.recoveries;
+  res.translation_scale = ctl.snapshot().translation_scale;
   res.recovered = ls.recovered;
   res.adapted_cells = ls.adapted_cells;
   // What the map learned outlives the run: the adapted room grids go back to the database.
@@ -252,6 +256,7 @@ toml::table run_json(const RunResult& r, const Summary& te, const Summary& he) {
                      {"recovery_searches", static_cast<std::int64_t>(r.recoveries)},
                      {"recovery_searches_accepted", static_cast<std::int64_t>(r.recovered)},
                      {"adapted_cells", static_cast<std::int64_t>(r.adapted_cells)},
+                     {"translation_scale", r.translation_scale},
                      {"correction_mean_m", r.correction_mean_m},
                      {"distance_m", r.distance_m},
                      {"goals_failed", static_cast<std::int64_t>(r.goals_failed)}};
@@ -278,7 +283,7 @@ void run_localize(const LocalizeArgs& a) {
             << '\n';
   std::cout << "magellan localize: world " << world.name << ", layout "
             << (a.layout.empty() ? "as taught" : a.layout) << ", adapt " << a.adapt << ", seed "
-            << a.seed << ", people on, " << fixed(cl.distance_m, 1) << " m driven\n\n";
+            << a.seed << ", learn scale " << a.learn_scale << ", people on, " << fixed(cl.distance_m, 1) << " m driven\n\n";
   Table t({"figure", "continuous localization", "dead reckoning"});
   auto both = [&](const std::string& name, double c, double d, int dec) {
     t.row({name, fixed(c, dec), fixed(d, dec)});
@@ -300,6 +305,7 @@ void run_localize(const LocalizeArgs& a) {
   t.row({"recovery searches (accepted)",
          std::to_string(cl.recoveries) + " (" + std::to_string(cl.recovered) + ")", "-"});
   t.row({"mean correction, in", fixed(cl.correction_mean_m * kInchesPerMetre, 2), "-"});
+  t.row({"translation scale learned", fixed(cl.translation_scale, 4), "-"});
   if (a.adapt == "on") t.row({"room grid cells adapted", std::to_string(cl.adapted_cells), "-"});
   both("distance driven, m", cl.distance_m, dr.distance_m, 1);
   t.row({"goals failed (retried)", std::to_string(cl.goals_failed), std::to_string(dr.goals_failed)});
@@ -331,6 +337,7 @@ void run_localize(const LocalizeArgs& a) {
     toml::table j{{"world", world.name},
                   {"layout", a.layout.empty() ? std::string("taught") : a.layout},
                   {"adapt", a.adapt},
+                  {"learn_scale", a.learn_scale},
                   {"seed", static_cast<std::int64_t>(a.seed)},
                   {"distance_m", a.distance_m},
                   {"cl", run_json(cl, cte, che)},
@@ -355,6 +362,9 @@ void add_localize_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(1.0, 1e6));
   cmd->add_option("--layout", args->layout, "Furniture layout applied after teaching (e.g. rearranged)");
   cmd->add_option("--adapt", args->adapt, "Map adaptation: fuse accepted short-term grids into the room grid")
+      ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--learn-scale", args->learn_scale,
+                  "Learn the encoders' translation scale from the corrections (gain 0.05)")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", args->seed, "Seed of the simulator and of the route")->capture_default_str();
   cmd->add_option("--db", args->db,

@@ -76,8 +76,9 @@ hal::Pose2 Controller::define_pose(const hal::Pose2& pose, std::uint32_t id, hal
   out.define_turret_rad = hal::wrap_angle_positive(turret);
   odometry_.expect_definition(p, turret);
   // A pose from outside invalidates the short-term grids' origins; a correction moves them.
-  if (type != EventType::kPoseCorrected) localizer_.reset();
   if (type == EventType::kPoseCorrected) return p;
+  localizer_.reset();
+  last_correction_ = {o.distance_m, p.translation()};  // a new frame: the stretch starts here
   Event e = event(type, id);
   e.pose = p;
   emit(e);
@@ -276,12 +277,29 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
   const hal::Pose2 correction = localizer_.correction_for(before);
   const hal::Pose2 after = define_pose(correction * before, 0, out, EventType::kPoseCorrected);
   localizer_.corrected(after * before.inverse(), before);
+  learn_translation_scale(before, after);
   Event e = event(EventType::kPoseCorrected, 0);
   e.pose = after;
   e.score = r.score;
   e.margin = r.margin;
   e.value = std::hypot(after.x - before.x, after.y - before.y);
   emit(e);
+}
+
+void Controller::learn_translation_scale(const hal::Pose2& before, const hal::Pose2& after) {
+  const localization::LocalizerOptions& lo = opt_.localization;
+  const double travelled = odometry_.state().distance_m - last_correction_.distance;
+  const hal::Vec2 way = before.translation() - last_correction_.position;
+  last_correction_ = {odometry_.state().distance_m, after.translation()};
+  // A straight stretch of useful length: a short one is all noise, a long one or a winding
+  // one has more than the scale in its error.
+  const double len = way.norm();
+  if (lo.scale_gain <= 0.0 || travelled < 0.5 || travelled > 4.0 || len < 0.9 * travelled) return;
+  const hal::Vec2 c = after.translation() - before.translation();
+  const double ratio = (c.x * way.x + c.y * way.y) / (len * travelled);
+  const double s = odometry_.translation_scale() *
+                   (1.0 + lo.scale_gain * std::clamp(ratio, -lo.max_scale_error, lo.max_scale_error));
+  odometry_.set_translation_scale(std::clamp(s, 1.0 - lo.max_scale_error, 1.0 + lo.max_scale_error));
 }
 
 hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
@@ -336,6 +354,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   out.turret_radps = v.turret_radps;
 
   snap_.odometry = odometry_.state();
+  snap_.translation_scale = odometry_.translation_scale();
   snap_.motion = motion_.mode();
   snap_.goal = motion_.goal();
   snap_.short_term_grids_live = localizer_.live_grids();
@@ -363,6 +382,8 @@ std::uint64_t Controller::state_hash() const {
   h.add(map_.state_hash());
   h.add(scratch_grid_.state_hash());
   h.add(localizer_.state_hash());
+  h.add(odometry_.translation_scale());
+  h.add(last_correction_.distance);
   return h.value();
 }
 

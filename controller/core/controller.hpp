@@ -53,6 +53,7 @@ struct Snapshot {
   std::uint64_t registrations_accepted = 0;
   std::uint64_t registrations_rejected = 0;
   int short_term_grids_live = 0;
+  double translation_scale = 1.0;  // the encoders' translation scale learned so far
   localization::RegistrationResult last_registration;
 };
 
@@ -96,6 +97,7 @@ class Controller {
   hal::Pose2 define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
                          EventType type = EventType::kPoseDefined);
   void step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out);
+  void learn_translation_scale(const hal::Pose2& before, const hal::Pose2& after);
   void reject(const Command& c, const char* why);
   void emit(const Event& e);
   Event event(EventType type, std::uint32_t command_id) const;
@@ -112,6 +114,10 @@ class Controller {
   grid::EvidenceGrid scratch_grid_;  // place being taught, or the recognition grid
   recognition::Recognizer recognizer_;
   localization::Localizer localizer_;
+  struct {
+    double distance = 0.0;  // odometry distance at the last accepted correction
+    hal::Vec2 position;     // and the corrected position then
+  } last_correction_;
 
   std::uint32_t goal_command_id_ = 0;
   SweepPurpose sweep_purpose_ = SweepPurpose::kRecognition;

@@ -5,9 +5,15 @@
 namespace magellan::controller::core {
 
 void Odometry::update(const hal::SensorFrame& f) {
-  const hal::Pose2 p{f.encoder_x_m, f.encoder_y_m, hal::wrap_angle(f.encoder_steering_rad)};
+  const hal::Vec2 e{f.encoder_x_m, f.encoder_y_m};
+  hal::Pose2 p{e.x, e.y, hal::wrap_angle(f.encoder_steering_rad)};
   const double turret = hal::wrap_angle(f.encoder_turret_rad);
   if (started_ && !definition_pending_) {
+    if (scale_ != 1.0) {
+      // The heading is the encoders'; the position moves by the scaled displacement.
+      p.x = state_.pose.x + scale_ * (e.x - encoder_.x);
+      p.y = state_.pose.y + scale_ * (e.y - encoder_.y);
+    }
     const double step = std::hypot(p.x - state_.pose.x, p.y - state_.pose.y);
     state_.distance_m += step;
     const double dt = static_cast<double>(f.timestamp_us - state_.timestamp_us) * 1e-6;
@@ -15,6 +21,7 @@ void Odometry::update(const hal::SensorFrame& f) {
   }
   definition_pending_ = false;
   started_ = true;
+  encoder_ = e;
   state_.pose = p;
   state_.turret_rad = turret;
   state_.timestamp_us = f.timestamp_us;

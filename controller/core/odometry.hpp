@@ -24,11 +24,19 @@ class Odometry {
   void update(const hal::SensorFrame& f);
   // Record that the next frame carries an encoder redefinition to this pose.
   void expect_definition(const hal::Pose2& pose, double turret_rad);
+  // Factor on the encoders' translation (the wheels' true circumference over the nominal
+  // one, as continuous localization learns it). 1: the pose is the encoders' pose; otherwise
+  // each period's encoder displacement is scaled, and the pose and the encoders differ by an
+  // offset until the next definition sets the encoders to the pose again.
+  void set_translation_scale(double s) { scale_ = s; }
+  double translation_scale() const { return scale_; }
   const OdometryState& state() const { return state_; }
   bool started() const { return started_; }
 
  private:
   OdometryState state_;
+  hal::Vec2 encoder_;  // the encoders' position in the last frame
+  double scale_ = 1.0;
   bool started_ = false;
   bool definition_pending_ = false;
 };

@@ -16,6 +16,9 @@ const char* validate(const LocalizerOptions& o) {
     return "localizer |turret_scan_radps| must be below 10";
   if (o.min_free_evidence < 0 || o.min_occupied_evidence < 0)
     return "localizer evidence thresholds must be >= 0";
+  if (!(o.scale_gain >= 0.0 && o.scale_gain <= 1.0)) return "localizer scale_gain must be in [0, 1]";
+  if (!(o.max_scale_error >= 0.0 && o.max_scale_error < 0.5))
+    return "localizer max_scale_error must be in [0, 0.5)";
   if (o.recovery_after < 0) return "localizer recovery_after must be >= 0";
   if (!(o.maturity_m > 0.05 && o.maturity_m < 100.0))
     return "localizer maturity_m must be in (0.05, 100)";

@@ -54,6 +54,16 @@ struct LocalizerOptions {
   // a correction averages over successive registrations instead of taking each one's noise.
   double translation_gain = 1.0;
   double rotation_gain = 1.0;
+  // Learn the encoders' translation scale from accepted corrections: the component of each
+  // correction along the way travelled since the previous one, over that distance, nudges
+  // the scale by this gain (0: off). A wheel a few per cent larger than nominal makes every
+  // stretch without a good registration (a corridor, a crowd) drift by as many per cent.
+  // Off by default: with 0.05 (`magellan localize --learn-scale on`, 1000 m, seeds 1-5) it
+  // learned the simulator's 3 % (1.0295 after 1000 m) and cut ncarai's mean error from 2.25 to
+  // 1.49 in, but stanford's rose from 2.9 to 4.4 in, two runs of five losing the pose for a
+  // while (mean 9.0 and 5.5 in).
+  double scale_gain = 0.0;
+  double max_scale_error = 0.1;  // the scale stays within 1 -+ this
   // Fuse accepted short-term grids into the room grid (`magellan localize --adapt on`). Off
   // by default: over 1000 m, seeds 1-3, it left the error on unchanged layouts as it was
   // (mean 2.2 -> 2.3 in on ncarai, 3.1 -> 2.9 in on stanford) and on stanford's rearranged

@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "controller/core/goto_pose.hpp"
+#include "controller/core/odometry.hpp"
 #include "hal/robot_config.hpp"
 
 using namespace magellan;
@@ -35,4 +38,43 @@ TEST_CASE("a robot hemmed in front and behind gives its goal up instead of waiti
   // Every bump backed for about the timeout.
   CHECK(backing_ticks >= o.max_bumps_per_goal * static_cast<int>(o.backoff_timeout_s / 0.1) - 1);
   CHECK(g.mode() == MotionMode::kIdle);
+}
+
+TEST_CASE("odometry scales the encoders' displacement and a definition brings them together",
+          "[unit]") {
+  using controller::core::Odometry;
+  Odometry o;
+  hal::SensorFrame f;
+  f.encoder_x_m = 1.0;
+  f.encoder_y_m = 2.0;
+  f.encoder_steering_rad = 0.5;
+  o.update(f);
+  // Scale 1: the pose is the encoders' pose.
+  f.encoder_x_m = 1.5;
+  f.timestamp_us = 100000;
+  o.update(f);
+  CHECK(o.state().pose.x == 1.5);
+  CHECK(o.state().distance_m == Approx(0.5));
+  // Scale 1.03: each displacement counts 3 % more; the heading stays the encoders'.
+  o.set_translation_scale(1.03);
+  f.encoder_x_m = 2.5;
+  f.encoder_y_m = 3.0;
+  f.encoder_steering_rad = 0.7;
+  f.timestamp_us = 200000;
+  o.update(f);
+  CHECK(o.state().pose.x == Approx(1.5 + 1.03));
+  CHECK(o.state().pose.y == Approx(2.0 + 1.03));
+  CHECK(o.state().pose.theta == Approx(0.7));
+  CHECK(o.state().distance_m == Approx(0.5 + 1.03 * std::sqrt(2.0)));
+  // A definition sets the encoders to the pose; from there the scaled motion goes on.
+  o.expect_definition({4.0, 5.0, 0.7}, 0.0);
+  f.encoder_x_m = 4.1;  // the defined pose plus this period's motion
+  f.encoder_y_m = 5.0;
+  f.timestamp_us = 300000;
+  o.update(f);
+  CHECK(o.state().pose.x == 4.1);
+  f.encoder_x_m = 5.1;
+  f.timestamp_us = 400000;
+  o.update(f);
+  CHECK(o.state().pose.x == Approx(4.1 + 1.03));
 }
