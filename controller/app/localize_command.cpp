@@ -34,10 +34,11 @@ struct LocalizeArgs {
   double distance_m = 200.0;
   std::string layout;
   std::string adapt = "off";
-  std::string learn_scale = "off";
+  std::string learn_scale = "on";
   std::uint64_t seed = 1;
   std::string json;
   std::string csv;
+  std::string registrations;
   std::string db = "magellan.db";
 };
 
@@ -120,6 +121,18 @@ struct Sample {
   double trans_err_m;
   double heading_err_deg;  // estimate minus truth, signed
   int room;                // the controller's active room (index into its map)
+  double scale;            // the encoders' translation scale in use
+};
+
+// One registration as the controller reported it.
+struct RegistrationRow {
+  double distance_m;
+  const char* status;
+  bool recovery;
+  int score, margin;
+  double agreement, occupied_fraction;
+  double correction_m;  // applied at the robot (0 when rejected)
+  double error_m;       // the pose error against the truth just before
 };
 
 struct RunResult {
@@ -129,6 +142,7 @@ struct RunResult {
   double translation_scale = 1.0;  // learned by continuous localization
   bool loaded = false;  // the map came from --db
   std::vector<std::string> rooms;  // the controller's room names, by index
+  std::vector<RegistrationRow> registrations;
   double correction_mean_m = 0.0;
   double distance_m = 0.0;
   double seconds = 0.0;
@@ -141,7 +155,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   controller::core::ControllerOptions options;
   options.localization.enabled = localize;
   options.localization.adapt_map = a.adapt == "on";
-  if (a.learn_scale == "on") options.localization.scale_gain = 0.05;
+  if (a.learn_scale == "off") options.localization.scale_gain = 0.0;
   controller::core::Controller ctl(robot, options);
   Host host(simulator, ctl);
   RunResult res;
@@ -197,6 +211,18 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
     if (next_leg == legs.size()) at = route.plan(at, legs);
     send();
   };
+  // A leg given up (people in the way, a bump too many) was not driven: its room change is
+  // not announced, the rest of the plan (made from where the leg would have ended) is
+  // dropped, and the robot goes back to the nearest place of the room it is in. The host
+  // plans with the simulated truth, as an operator would look; the controller never sees it.
+  auto give_up = [&] {
+    legs.resize(next_leg + 1);
+    at = route.nearest_place(simulator.truth().pose.translation(), active->name);
+    legs.push_back({world.places[static_cast<std::size_t>(at)].pose.translation(), ""});
+    retries = 0;
+    ++next_leg;
+    send();
+  };
   send();
 
   double correction_sum = 0.0;
@@ -206,17 +232,27 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   for (std::uint64_t t = 0; t < max_ticks; ++t) {
     // The tick answers the frame the backend holds now: compare with the truth of that moment.
     const hal::Pose2 truth_world = simulator.truth().pose;
+    const double s_err = res.samples.empty() ? 0.0 : res.samples.back().trans_err_m;
     host.step([&](const Event& e) {
       switch (e.type) {
         case EventType::kGoalReached: advance(); break;
         case EventType::kGoalFailed:
           ++res.goals_failed;
                   // A person in the way: try again, then give the leg up.
-          if (++retries <= 5) send(); else advance();
+          if (++retries <= 5) send(); else give_up();
           break;
         case EventType::kBumped: ++res.bumps; break;
-        case EventType::kPoseCorrected: ++res.accepted; correction_sum += e.value; break;
-        case EventType::kRegistrationRejected: ++res.rejected; break;
+        case EventType::kPoseCorrected:
+        case EventType::kRegistrationRejected: {
+          const bool ok = e.type == EventType::kPoseCorrected;
+          ++(ok ? res.accepted : res.rejected);
+          if (ok) correction_sum += e.value;
+          const controller::localization::RegistrationResult& r = ctl.localizer().last();
+          res.registrations.push_back({simulator.stats().distance_m, controller::localization::to_string(r.status),
+                                       r.recovery, r.score, r.margin, r.agreement, r.occupied_fraction,
+                                       ok ? e.value : 0.0, s_err});
+          break;
+        }
         default: break;
       }
     });
@@ -227,7 +263,8 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
     const hal::Pose2& est = s.odometry.pose;
     const double d = simulator.stats().distance_m;
     res.samples.push_back({d, std::hypot(est.x - truth.x, est.y - truth.y),
-                           hal::rad_to_deg(hal::wrap_angle(est.theta - truth.theta)), s.active_room});
+                           hal::rad_to_deg(hal::wrap_angle(est.theta - truth.theta)), s.active_room,
+                           s.translation_scale});
     progress.update(static_cast<std::uint64_t>(d));
     if (d >= a.distance_m) break;
   }
@@ -318,7 +355,7 @@ void run_localize(const LocalizeArgs& a) {
   if (!a.csv.empty()) {
     std::ofstream f(a.csv);
     if (!f) throw std::runtime_error("cannot write " + a.csv);
-    f << "mode,distance_m,trans_err_m,trans_err_in,heading_err_deg,room\n";  // heading: estimate - truth
+    f << "mode,distance_m,trans_err_m,trans_err_in,heading_err_deg,room,translation_scale\n";  // heading: estimate - truth
     auto rows = [&](const char* mode, const RunResult& r) {
       double next = 0.0;
       for (const Sample& s : r.samples) {
@@ -326,12 +363,23 @@ void run_localize(const LocalizeArgs& a) {
         next = s.distance_m + 0.5;
         f << mode << ',' << s.distance_m << ',' << s.trans_err_m << ','
           << s.trans_err_m * kInchesPerMetre << ',' << s.heading_err_deg << ','
-          << r.rooms[static_cast<std::size_t>(s.room)] << '\n';
+          << r.rooms[static_cast<std::size_t>(s.room)] << ',' << s.scale << '\n';
       }
     };
     rows("cl", cl);
     rows("dead_reckoning", dr);
     std::cout << "wrote " << a.csv << '\n';
+  }
+  if (!a.registrations.empty()) {
+    std::ofstream f(a.registrations);
+    if (!f) throw std::runtime_error("cannot write " + a.registrations);
+    f << "distance_m,status,recovery,score,margin,agreement,occupied_fraction,correction_in,"
+         "error_before_in\n";
+    for (const RegistrationRow& r : cl.registrations)
+      f << r.distance_m << ',' << r.status << ',' << (r.recovery ? 1 : 0) << ',' << r.score << ','
+        << r.margin << ',' << r.agreement << ',' << r.occupied_fraction << ','
+        << r.correction_m * kInchesPerMetre << ',' << r.error_m * kInchesPerMetre << '\n';
+    std::cout << "wrote " << a.registrations << '\n';
   }
   if (!a.json.empty()) {
     toml::table j{{"world", world.name},
@@ -364,7 +412,7 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--adapt", args->adapt, "Map adaptation: fuse accepted short-term grids into the room grid")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--learn-scale", args->learn_scale,
-                  "Learn the encoders' translation scale from the corrections (gain 0.05)")
+                  "Learn the encoders' translation scale from the corrections")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--seed", args->seed, "Seed of the simulator and of the route")->capture_default_str();
   cmd->add_option("--db", args->db,
@@ -373,6 +421,9 @@ void add_localize_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
   cmd->add_option("--csv", args->csv, "Write the error against distance travelled as CSV to this file");
+  cmd->add_option("--registrations", args->registrations,
+                  "Write every registration of the continuous-localization run (status, score, "
+                  "margin, correction, the error before it) as CSV to this file");
   cmd->callback([args] { run_localize(*args); });
 }
 

@@ -37,7 +37,7 @@ struct LocalizerOptions {
   // Sensor models of the short-term grids. Laser and IR only by default: grids with the sonar
   // ring of a moving robot (wide arcs, specular echoes) registered badly against the swept
   // room grids (`magellan localize --distance 1000`, seed 1: mean error over 20 in on both
-  // worlds with sonar, against 2.2 in on ncarai and 3.0 in on stanford without); sonar stays
+  // worlds with sonar, under 3 in without); sonar stays
   // selectable.
   grid::SensorFuserOptions fusion = laser_and_ir();
   // Before registration, short-term cells with less evidence than this (|log-odds - prior|,
@@ -58,17 +58,14 @@ struct LocalizerOptions {
   // correction along the way travelled since the previous one, over that distance, nudges
   // the scale by this gain (0: off). A wheel a few per cent larger than nominal makes every
   // stretch without a good registration (a corridor, a crowd) drift by as many per cent.
-  // Off by default: with 0.05 (`magellan localize --learn-scale on`, 1000 m, seeds 1-5) it
-  // learned the simulator's 3 % (1.0295 after 1000 m) and cut ncarai's mean error from 2.25 to
-  // 1.49 in, but stanford's rose from 2.9 to 4.4 in, two runs of five losing the pose for a
-  // while (mean 9.0 and 5.5 in).
-  double scale_gain = 0.0;
+  // `magellan localize --distance 1000`, seeds 1-5, 0.05 against 0: mean error 1.5 against
+  // 2.3 in on ncarai, 2.5 against 2.6 in on stanford (better in four runs of five there).
+  double scale_gain = 0.05;
   double max_scale_error = 0.1;  // the scale stays within 1 -+ this
   // Fuse accepted short-term grids into the room grid (`magellan localize --adapt on`). Off
-  // by default: over 1000 m, seeds 1-3, it left the error on unchanged layouts as it was
-  // (mean 2.2 -> 2.3 in on ncarai, 3.1 -> 2.9 in on stanford) and on stanford's rearranged
-  // layout helped in two runs of three (mean 2.8 -> 2.5 and 6.7 -> 3.5 in) and hurt in one
-  // (2.5 -> 7.4 in): a map that takes in a misregistered grid can follow it astray.
+  // by default: over 1000 m, seeds 1-3, it lowered the maximum error in eight runs of nine
+  // (unchanged and rearranged layouts) but raised the mean on unchanged layouts in four runs
+  // of six, by up to 0.4 in (README, "Continuous localization").
   bool adapt_map = false;
   MapAdaptationOptions adaptation;
 };
