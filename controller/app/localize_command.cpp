@@ -1,5 +1,5 @@
-// `magellan localize`: teaches the world (or loads its map from --db), starts the robot at a known pose and drives random
-// waypoints through the rooms for a given distance -- crossing between rooms through their
+// `magellan localize`: teaches the world (or loads its map from --db), starts the robot at a
+// known pose and drives random waypoints through the rooms for a given distance -- crossing between rooms through their
 // doorways and announcing each room change by name, as navigation does when it traverses a
 // gateway link -- twice from the same seed: with continuous localization (paper 2.4) and
 // with dead reckoning alone. Reports the pose error against the simulated truth in the
@@ -137,7 +137,7 @@ struct RegistrationRow {
 
 struct RunResult {
   std::vector<Sample> samples;
-  std::uint64_t accepted = 0, rejected = 0, goals_failed = 0, bumps = 0;
+  std::uint64_t accepted = 0, rejected = 0, goals_failed = 0;
   std::uint64_t recoveries = 0, recovered = 0, adapted_cells = 0;
   double translation_scale = 1.0;  // learned by continuous localization
   bool loaded = false;  // the map came from --db
@@ -145,7 +145,7 @@ struct RunResult {
   std::vector<RegistrationRow> registrations;
   double correction_mean_m = 0.0;
   double distance_m = 0.0;
-  double seconds = 0.0;
+  double end_error_m() const { return samples.empty() ? 0.0 : samples.back().trans_err_m; }
 };
 
 RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize) {
@@ -159,11 +159,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   controller::core::Controller ctl(robot, options);
   Host host(simulator, ctl);
   RunResult res;
-  res.loaded = load_taught_map(a.db, world, ctl);
-  if (!res.loaded) {
-    Progress progress(std::string("teaching ") + world.name, 1000);
-    teach_world(simulator, ctl, host, [&](int d, int t) { progress.update(static_cast<std::uint64_t>(d * 1000 / t)); });
-  }
+  res.loaded = load_or_teach(a.db, simulator, ctl, host).loaded;
   const sim::Layout* layout = nullptr;
   if (!a.layout.empty()) {
     simulator.apply_layout(a.layout);
@@ -238,10 +234,9 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
         case EventType::kGoalReached: advance(); break;
         case EventType::kGoalFailed:
           ++res.goals_failed;
-                  // A person in the way: try again, then give the leg up.
+          // A person in the way: try again, then give the leg up.
           if (++retries <= 5) send(); else give_up();
           break;
-        case EventType::kBumped: ++res.bumps; break;
         case EventType::kPoseCorrected:
         case EventType::kRegistrationRejected: {
           const bool ok = e.type == EventType::kPoseCorrected;
@@ -269,7 +264,6 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
     if (d >= a.distance_m) break;
   }
   res.distance_m = simulator.stats().distance_m;
-  res.seconds = static_cast<double>(ctl.snapshot().ticks) * robot.period_s();
   res.correction_mean_m = res.accepted ? correction_sum / static_cast<double>(res.accepted) : 0.0;
   for (int i = 0; i < ctl.map().room_count(); ++i) res.rooms.emplace_back(ctl.map().room(i).name.view());
   const controller::localization::LocalizerStats& ls = ctl.localizer().stats();
@@ -284,8 +278,8 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
 }
 
 toml::table run_json(const RunResult& r, const Summary& te, const Summary& he) {
-  const double end = r.samples.empty() ? 0.0 : r.samples.back().trans_err_m;
-  return toml::table{{"trans_err_m", toml::table{{"mean", te.mean}, {"p95", te.p95}, {"max", te.max}, {"end", end}}},
+  return toml::table{{"trans_err_m", toml::table{{"mean", te.mean}, {"p95", te.p95}, {"max", te.max},
+                                                 {"end", r.end_error_m()}}},
                      {"trans_err_in_mean", te.mean * kInchesPerMetre},
                      {"heading_err_deg", toml::table{{"mean", he.mean}, {"max", he.max}}},
                      {"registrations_accepted", static_cast<std::int64_t>(r.accepted)},
@@ -331,9 +325,8 @@ void run_localize(const LocalizeArgs& a) {
   both("translation error mean, in", cte.mean * kInchesPerMetre, dte.mean * kInchesPerMetre, 1);
   both("translation error p95, in", cte.p95 * kInchesPerMetre, dte.p95 * kInchesPerMetre, 1);
   both("translation error max, in", cte.max * kInchesPerMetre, dte.max * kInchesPerMetre, 1);
-  const double end_cl = cl.samples.empty() ? 0.0 : cl.samples.back().trans_err_m;
-  const double end_dr = dr.samples.empty() ? 0.0 : dr.samples.back().trans_err_m;
-  both("translation error at the end, in", end_cl * kInchesPerMetre, end_dr * kInchesPerMetre, 1);
+  both("translation error at the end, in", cl.end_error_m() * kInchesPerMetre,
+       dr.end_error_m() * kInchesPerMetre, 1);
   both("heading error mean, deg", che.mean, dhe.mean, 2);
   both("heading error max, deg", che.max, dhe.max, 2);
   t.row({"registrations accepted / rejected",

@@ -1,9 +1,11 @@
 #include "controller/app/map_db.hpp"
 
+#include <algorithm>
 #include <ctime>
 #include <filesystem>
 #include <stdexcept>
 
+#include "controller/app/report.hpp"
 #include "storage/controller_map.hpp"
 #include "storage/database.hpp"
 #include "storage/map_store.hpp"
@@ -49,6 +51,21 @@ bool load_taught_map(const std::string& db_path, const sim::World& world,
     throw std::runtime_error(db_path + ": " + e.what());
   }
   return true;
+}
+
+TeachReport load_or_teach(const std::string& db_path, sim::Simulator& sim,
+                          controller::core::Controller& ctl, Host& host) {
+  TeachReport r;
+  if (load_taught_map(db_path, sim.world(), ctl)) {
+    r.loaded = true;
+    r.rooms = ctl.map().room_count();
+    r.places = ctl.map().place_count();
+    return r;
+  }
+  Progress progress("teaching " + sim.world().name, 1000);
+  return teach_world(sim, ctl, host, [&](int d, int t) {
+    progress.update(static_cast<std::uint64_t>(d * 1000 / t));
+  });
 }
 
 struct TeachingWriter::Impl {
@@ -115,13 +132,14 @@ void save_room_grids(const std::string& db_path, const sim::World& world, std::u
   storage::Batch batch(db);
   storage::RunStore(db).start_run(
       storage::RunRecord{0, utc_now(), world.name, seed, MAGELLAN_VERSION, options});
+  const std::vector<std::string> stored = maps.room_names();
   const controller::core::WorldMap& map = ctl.map();
   for (int i = 0; i < map.room_count(); ++i) {
     const auto& room = map.room(i);
-    if (!maps.read_room(std::string(room.name.view())))
-      throw std::runtime_error(db_path + ": has no room '" + std::string(room.name.view()) + "'");
-    maps.write_room(storage::RoomRecord{std::string(room.name.view()), "",
-                                        storage::to_record(room.grid, "room", {})});
+    const std::string name(room.name.view());
+    if (std::find(stored.begin(), stored.end(), name) == stored.end())
+      throw std::runtime_error(db_path + ": has no room '" + name + "'");
+    maps.write_room(storage::RoomRecord{name, "", storage::to_record(room.grid, "room", {})});
   }
   batch.commit();
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "controller/app/teaching.hpp"
 #include "controller/core/controller.hpp"
 #include "hal/sim/world.hpp"
 
@@ -20,6 +21,11 @@ std::string utc_now();
 // used or holds another world's map (a place of the world is missing from it).
 bool load_taught_map(const std::string& db_path, const sim::World& world,
                      controller::core::Controller& ctl);
+
+// The map a run works on: loaded from db_path when that file holds one (the report then gives
+// its rooms and places, and loaded), else taught in memory with progress on the terminal.
+TeachReport load_or_teach(const std::string& db_path, sim::Simulator& sim,
+                          controller::core::Controller& ctl, Host& host);
 
 // True when db_path exists and holds a taught map.
 bool has_taught_map(const std::string& db_path);

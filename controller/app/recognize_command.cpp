@@ -145,17 +145,8 @@ void run_recognize(const RecognizeArgs& a) {
   controller::core::Controller ctl(robot, options);
   Host host(simulator, ctl);
 
-  TeachReport taught;
-  if (load_taught_map(a.db, world, ctl)) {
-    taught.rooms = ctl.map().room_count();
-    taught.places = ctl.map().place_count();
-    std::cout << "loaded the taught map from " << a.db << '\n';
-  } else {
-    Progress progress("teaching " + world.name, 1000);
-    taught = teach_world(simulator, ctl, host, [&](int d, int t) {
-      progress.update(static_cast<std::uint64_t>(d * 1000 / t));
-    });
-  }
+  const TeachReport taught = load_or_teach(a.db, simulator, ctl, host);
+  if (taught.loaded) std::cout << "loaded the taught map from " << a.db << '\n';
 
   hal::Rng rng(a.seed ^ 0x5EC0A11EDull);
   std::vector<Trial> trials;

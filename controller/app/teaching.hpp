@@ -21,6 +21,7 @@ struct TeachReport {
   int transforms = 0;
   double sweep_seconds_mean = 0.0;  // simulated time per sweep
   double simulated_seconds = 0.0;   // all teaching
+  bool loaded = false;              // the map came from a database, not from teaching
 };
 
 // Runs the host until pred() holds or max_ticks pass; returns whether pred() held. Events go

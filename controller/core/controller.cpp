@@ -118,7 +118,6 @@ void Controller::handle(const Command& c, hal::CommandFrame& out) {
         if (!t) return reject(c, "no transform between the rooms");
         define_pose(*t * odometry_.state().pose, c.id, out);
       }
-      if (room != snap_.active_room) localizer_.reset();  // grids belong to the old room
       snap_.active_room = room;
       Event e = event(EventType::kRoomChanged, c.id);
       emit(e);
@@ -260,9 +259,7 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
   // Registration is the only job while driving, so it may spend the whole tick budget.
   if (!localizer_.step(map_.room(room).grid, opt_.job_budget_per_tick)) return;
   const localization::RegistrationResult& r = localizer_.last();
-  snap_.last_registration = r;
   if (!r.accepted()) {
-    ++snap_.registrations_rejected;
     Event e = event(EventType::kRegistrationRejected, 0);
     e.status = static_cast<int>(r.status);
     e.score = r.score;
@@ -272,7 +269,6 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
     emit(e);
     return;
   }
-  ++snap_.registrations_accepted;
   const hal::Pose2 before = odometry_.state().pose;
   const hal::Pose2 correction = localizer_.correction_for(before);
   const hal::Pose2 after = define_pose(correction * before, 0, out, EventType::kPoseCorrected);
@@ -358,6 +354,8 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   snap_.motion = motion_.mode();
   snap_.goal = motion_.goal();
   snap_.short_term_grids_live = localizer_.live_grids();
+  snap_.registrations_accepted = localizer_.stats().accepted;
+  snap_.registrations_rejected = localizer_.stats().rejected;
   return out;
 }
 

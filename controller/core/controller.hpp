@@ -54,7 +54,6 @@ struct Snapshot {
   std::uint64_t registrations_rejected = 0;
   int short_term_grids_live = 0;
   double translation_scale = 1.0;  // the encoders' translation scale learned so far
-  localization::RegistrationResult last_registration;
 };
 
 class Controller {

@@ -58,6 +58,7 @@ int Localizer::live_grids() const {
 }
 
 void Localizer::threshold(grid::EvidenceGrid& g) const {
+  if (options_.min_occupied_evidence == 0 && options_.min_free_evidence == 0) return;  // no-op
   const int prior = g.prior();
   for (int y = 0; y < g.height(); ++y)
     for (int x = 0; x < g.width(); ++x) {

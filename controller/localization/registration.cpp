@@ -145,24 +145,25 @@ void Registration::centre_step() {
   }
 }
 
-bool Registration::inside(const match::CellTransform& t) const {
+match::CellTransform Registration::offset(const match::CellTransform& t) const {
   const match::CellTransform initial = match::from_pose(result_.origin, room_->resolution());
+  return {std::abs(t.x - initial.x), std::abs(t.y - initial.y), std::abs(t.theta - initial.theta)};
+}
+
+bool Registration::inside(const match::CellTransform& t) const {
+  const match::CellTransform d = offset(t);
   const match::HillClimbOptions& c = climb_options();
   constexpr double kSlack = 1e-9;
   const double bound_xy = c.max_offset_m / room_->resolution() + kSlack;
-  return std::abs(t.x - initial.x) <= bound_xy && std::abs(t.y - initial.y) <= bound_xy &&
-         std::abs(t.theta - initial.theta) <= c.max_rotation_rad + kSlack;
+  return d.x <= bound_xy && d.y <= bound_xy && d.theta <= c.max_rotation_rad + kSlack;
 }
 
 bool Registration::at_bound(const match::CellTransform& t) const {
-  const match::CellTransform initial = match::from_pose(result_.origin, room_->resolution());
+  const match::CellTransform d = offset(t);
   const match::HillClimbOptions& c = climb_options();
-  const double bound_xy = c.max_offset_m / room_->resolution();
-  const double eps_xy = 0.5 * c.min_step_m / room_->resolution();
-  const double eps_th = 0.5 * c.min_step_rad;
-  return std::abs(t.x - initial.x) >= bound_xy - eps_xy ||
-         std::abs(t.y - initial.y) >= bound_xy - eps_xy ||
-         std::abs(t.theta - initial.theta) >= c.max_rotation_rad - eps_th;
+  // Within half the finest step of the bound.
+  const double near_xy = (c.max_offset_m - 0.5 * c.min_step_m) / room_->resolution();
+  return d.x >= near_xy || d.y >= near_xy || d.theta >= c.max_rotation_rad - 0.5 * c.min_step_rad;
 }
 
 void Registration::judge() {

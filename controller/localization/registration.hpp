@@ -126,6 +126,8 @@ class Registration {
   void judge();
   bool at_bound(const match::CellTransform& t) const;
   bool inside(const match::CellTransform& t) const;  // within the search bounds
+  // |t - the initial transform| per component (cells, cells, rad).
+  match::CellTransform offset(const match::CellTransform& t) const;
   void begin_centring();
   void centre_step();
   match::CellTransform along(int axis, double steps) const;
