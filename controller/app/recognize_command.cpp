@@ -3,6 +3,7 @@
 // anywhere in 360 deg), sweeps, recognizes, and scores the answer against the simulated truth.
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -35,6 +36,7 @@ struct RecognizeArgs {
   std::uint64_t seed = 1;
   double offset_m = 0.5;
   std::string json;
+  std::string csv;
   std::string db = "magellan.db";
 };
 
@@ -47,6 +49,12 @@ struct Trial {
   double evaluations = 0.0;
   double sweep_s = 0.0;
   RecognitionStatus status = RecognitionStatus::kNoPlaces;
+  std::string place;      // where the robot was put down
+  std::string answer;     // the place answered ("" for none)
+  hal::Pose2 truth;       // in the place's room frame
+  hal::Pose2 estimate;    // in the answered place's room frame
+  int score = 0;
+  int margin = 0;
 };
 
 // A random pose near a place that the robot fits at: within offset of the centre, clear of
@@ -132,6 +140,23 @@ void report(const RecognizeArgs& a, const sim::World& world, const TeachReport& 
     write_json(a.json, j);
     std::cout << "wrote " << a.json << '\n';
   }
+  if (!a.csv.empty()) {
+    std::ofstream f(a.csv);
+    if (!f) throw std::runtime_error("cannot write " + a.csv);
+    f << "trial,place,true_x_m,true_y_m,true_theta_deg,answer,status,x_m,y_m,theta_deg,"
+         "trans_err_in,rot_err_deg,correct,score,margin,match_ms,evaluations\n";
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      const Trial& t = trials[i];
+      f << i + 1 << ',' << t.place << ',' << t.truth.x << ',' << t.truth.y << ','
+        << hal::rad_to_deg(t.truth.theta) << ',' << t.answer << ','
+        << controller::recognition::to_string(t.status) << ',' << t.estimate.x << ','
+        << t.estimate.y << ',' << hal::rad_to_deg(t.estimate.theta) << ','
+        << t.trans_err_m * kInchesPerMetre << ',' << t.rot_err_deg << ',' << t.correct << ','
+        << t.score << ',' << t.margin << ',' << t.match_ms << ',' << t.evaluations << '\n';
+    }
+    if (!f) throw std::runtime_error("error writing " + a.csv);
+    std::cout << "wrote " << a.csv << '\n';
+  }
 }
 
 void run_recognize(const RecognizeArgs& a) {
@@ -159,6 +184,10 @@ void run_recognize(const RecognizeArgs& a) {
     Command c;
     c.type = CommandType::kRecognize;
     c.id = static_cast<std::uint32_t>(i + 1);
+    // Paper mode: the heading is known to +-5 deg, so the place grids (taught at the place's
+    // heading) are expected unrotated.
+    c.use_heading = !global;
+    c.heading_prior_rad = 0.0;
     ctl.submit(c);
     Trial t;
     bool done = false;
@@ -184,7 +213,13 @@ void run_recognize(const RecognizeArgs& a) {
     // By name: a map loaded from the database lists its places in another order.
     const sim::Place* got = result.place >= 0 ? world.find_place(result.name.view()) : nullptr;
     t.right_place = got && got->name == place.name;
+    t.place = place.name;
+    t.truth = to_room_frame(world, place.room, simulator.truth().pose);
+    t.score = result.score;
+    t.margin = result.margin;
     if (got) {
+      t.answer = got->name;
+      t.estimate = result.pose;
       const hal::Pose2 truth_room = to_room_frame(world, got->room, simulator.truth().pose);
       t.trans_err_m = std::hypot(result.pose.x - truth_room.x, result.pose.y - truth_room.y);
       t.rot_err_deg = std::abs(hal::rad_to_deg(hal::wrap_angle(result.pose.theta - truth_room.theta)));
@@ -207,9 +242,9 @@ void add_recognize_command(CLI::App& app) {
       "score them against the simulated truth (correct: right place, within 6 in and 3 deg).");
   cmd->add_option("--world", args->world, "World file, or a built-in world: ncarai, stanford")->capture_default_str();
   cmd->add_option("--trials", args->trials, "Number of trials")->capture_default_str()->check(CLI::Range(1, 100000));
-  cmd->add_option("--mode", args->mode, "paper: heading within +-5 deg of the place's; global: any heading")
+  cmd->add_option("--mode", args->mode, "paper: heading within +-5 deg of the place's, given as a prior; global: any heading")
       ->capture_default_str()->check(CLI::IsMember({"paper", "global"}));
-  cmd->add_option("--matcher", args->matcher, "fast: bit-plane branch-and-bound over 360 deg; paper: the paper's hill climb")
+  cmd->add_option("--matcher", args->matcher, "fast: bit-plane branch-and-bound (over 360 deg, or the prior's +-6 deg); paper: the paper's hill climb")
       ->capture_default_str()->check(CLI::IsMember({"paper", "fast"}));
   cmd->add_option("--people", args->people, "People walking through during teaching and trials")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
@@ -217,6 +252,8 @@ void add_recognize_command(CLI::App& app) {
   cmd->add_option("--offset", args->offset_m, "Largest distance of a trial pose from the place centre, m")
       ->capture_default_str()->check(CLI::Range(0.0, 3.0));
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
+  cmd->add_option("--csv", args->csv,
+                  "Also write one row per trial (truth, answer, errors, score, margin, time) as CSV");
   cmd->add_option("--db", args->db,
                   "Load the taught map from this database when it exists (else teach in memory)")
       ->capture_default_str();

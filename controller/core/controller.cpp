@@ -25,6 +25,7 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       motion_(options.motion, robot.base),
       sweep_(options.sweep, robot.base),
       fuser_(options.fusion, robot),
+      sonar_gate_(options.sonar_gate, options.sweep.sonar_sets * hal::kSonarCount),
       map_(options.max_rooms, options.max_places, options.max_links, options.grid,
            match::GlobalSearch::required_block(options.recognition.search.search.window_cells)),
       scratch_grid_(options.grid),
@@ -153,10 +154,15 @@ void Controller::start_sweep(SweepPurpose purpose, int target, const Command& c)
   sweep_frame_ = odometry_.state().pose;  // place and recognition grids are centred here
   if (purpose != SweepPurpose::kRoomViewpoint) scratch_grid_.clear();
   localizer_.reset();  // the robot stops; a viewpoint sweep also changes a room grid
+  // The base stays put for the sweep: its centre in the target grid's frame.
+  sonar_gate_.begin(purpose == SweepPurpose::kRoomViewpoint
+                        ? odometry_.state().pose.translation()
+                        : sweep_frame_.inverse().apply(odometry_.state().pose.translation()));
   sweep_.start(odometry_.state());
   snap_.activity = Activity::kSweeping;
   snap_.sweep_sets_taken = 0;
   snap_.sweep_ticks = 0;
+  snap_.sweep_sonar_dropped = 0;
 }
 
 void Controller::step_sweep(const hal::SensorFrame& frame, Velocities* v) {
@@ -164,13 +170,15 @@ void Controller::step_sweep(const hal::SensorFrame& frame, Velocities* v) {
   const SweepAction a = sweep_.step(o, v);
   snap_.sweep_sets_taken = sweep_.sets_taken();
   snap_.sweep_ticks = sweep_.ticks();
+  // Room grids are centred on the room frame, which is the pose estimate's frame.
+  grid::EvidenceGrid* target = sweep_purpose_ == SweepPurpose::kRoomViewpoint
+                                   ? &map_.room(sweep_target_).grid
+                                   : &scratch_grid_;
+  grid::SonarGate* gate = opt_.sonar_gate.enabled ? &sonar_gate_ : nullptr;
   if (a == SweepAction::kFuseSonar || a == SweepAction::kFuseLaser) {
     grid::TurretPose tp;
-    grid::EvidenceGrid* target = &scratch_grid_;
     if (sweep_purpose_ == SweepPurpose::kRoomViewpoint) {
-      // Room grids are centred on the room frame, which is the pose estimate's frame.
       tp = {o.pose.x, o.pose.y, o.turret_rad};
-      target = &map_.room(sweep_target_).grid;
     } else {
       const hal::Vec2 p = sweep_frame_.inverse().apply(o.pose.translation());
       tp = {p.x, p.y, hal::wrap_angle(o.turret_rad - sweep_frame_.theta)};
@@ -183,8 +191,12 @@ void Controller::step_sweep(const hal::SensorFrame& frame, Velocities* v) {
       f.sonar_fresh = 0;
       f.ir_fresh = 0;
     }
-    fuser_.fuse(*target, tp, f);
+    fuser_.fuse(*target, tp, f, gate);
   } else if (a == SweepAction::kDone) {
+    if (gate != nullptr) {
+      const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar());
+      snap_.sweep_sonar_dropped = n.dropped;
+    }
     finish_sweep();
   } else if (a == SweepAction::kFailed) {
     snap_.activity = Activity::kIdle;
@@ -219,7 +231,10 @@ void Controller::finish_sweep() {
       break;
     }
     case SweepPurpose::kRecognition:
-      recognizer_.start(scratch_grid_, map_, sweep_command_.heading_prior_rad);
+      recognizer_.start(scratch_grid_, map_,
+                        sweep_command_.use_heading
+                            ? std::optional<double>(sweep_command_.heading_prior_rad)
+                            : std::nullopt);
       snap_.activity = Activity::kRecognizing;
       snap_.job_work = 0;
       snap_.job_ticks = 0;

@@ -43,6 +43,7 @@ struct Snapshot {
   hal::Pose2 goal;
   int sweep_sets_taken = 0;          // progress of the current sweep
   int sweep_ticks = 0;               // ticks the last (or current) sweep took
+  int sweep_sonar_dropped = 0;       // sonar readings of the last sweep the laser contradicted
   std::int64_t job_work = 0;         // work units the current/last job has spent
   int job_ticks = 0;                 // ticks the current/last job has taken
   recognition::RecognitionResult last_recognition;
@@ -109,6 +110,7 @@ class Controller {
   GoToPose motion_;
   Sweep sweep_;
   grid::SensorFuser fuser_;
+  grid::SonarGate sonar_gate_;  // a sweep's sonar readings, held until its laser sets are in
   WorldMap map_;
   grid::EvidenceGrid scratch_grid_;  // place being taught, or the recognition grid
   recognition::Recognizer recognizer_;

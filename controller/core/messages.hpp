@@ -23,7 +23,8 @@ struct Command {
   CommandType type = CommandType::kStop;
   hal::Pose2 pose;           // kGoToPose target / kSetPose value (m, rad; room frame)
   bool use_heading = false;  // kGoToPose: also turn to pose.theta on arrival;
-                             // kRecognize: the paper matcher starts at heading_prior_rad
+                             // kRecognize: heading_prior_rad is known (the paper matcher
+                             // starts there, the fast one searches only near it)
   double heading_prior_rad = 0.0;  // kRecognize: expected rotation relative to place grids
   bool apply = false;        // kRecognize: on success, adopt the pose and its room
   std::uint32_t id = 0;      // echoed in the events this command causes

@@ -23,6 +23,8 @@ void ControllerOptions::validate() const {
   if (grid.width % 2 != 0 || grid.height % 2 != 0)
     throw std::invalid_argument("controller option grid: width and height must be even");
   sweep.validate();
+  if (const char* e = grid::validate(sonar_gate))
+    throw std::invalid_argument(std::string("controller option sonar_gate: ") + e);
   recognition.validate();
   if (const char* e = localization::validate(localization))
     throw std::invalid_argument(std::string("controller option localization: ") + e);

@@ -26,6 +26,7 @@ struct ControllerOptions {
   // over 50 ft x 50 ft by default (paper 3.1).
   grid::EvidenceGridOptions grid;
   grid::SensorFuserOptions fusion;          // sensor models
+  grid::SonarGateOptions sonar_gate;        // sweeps: sonar ranges the laser contradicts dropped
   SweepOptions sweep;                       // turret sweep at viewpoints and places
   recognition::RecognizerOptions recognition;
   // Work units (match evaluations, rotated copies) a job may spend in one tick.

@@ -38,13 +38,16 @@ hal::Pose2 SensorFuser::laser_ray_pose(const TurretPose& pose, double laser_head
 }
 
 FuseCounts SensorFuser::fuse(EvidenceGrid& grid, const TurretPose& pose,
-                             const hal::SensorFrame& frame) const {
+                             const hal::SensorFrame& frame, SonarGate* gate) const {
   FuseCounts n;
   if (options_.use_sonar) {
     const int count = std::min(sonar_config_.count, hal::kSonarCount);
     for (int i = 0; i < count; ++i) {
       if (!(frame.sonar_fresh & (1u << i))) continue;
-      n.cells += sonar_.fuse(grid, sonar_pose(pose, i), frame.sonar_range_m[i]);
+      if (gate != nullptr)
+        gate->hold_sonar(sonar_pose(pose, i), frame.sonar_range_m[i]);
+      else
+        n.cells += sonar_.fuse(grid, sonar_pose(pose, i), frame.sonar_range_m[i]);
       ++n.sonar;
     }
   }
@@ -63,7 +66,11 @@ FuseCounts SensorFuser::fuse(EvidenceGrid& grid, const TurretPose& pose,
     const double heading =
         pose.turret_rad + hal::wrap_angle(frame.laser_turret_rad - frame.encoder_turret_rad);
     for (int k = 0; k < rays; ++k) {
-      n.cells += laser_.fuse(grid, laser_ray_pose(pose, heading, k, rays), frame.laser_range_m[k]);
+      const hal::Pose2 ray = laser_ray_pose(pose, heading, k, rays);
+      n.cells += laser_.fuse(grid, ray, frame.laser_range_m[k]);
+      if (gate != nullptr)
+        gate->add_laser(ray, frame.laser_range_m[k],
+                        frame.laser_range_m[k] < laser_config_.max_range_m);
       ++n.laser;
     }
   }

@@ -7,6 +7,7 @@
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/ir_model.hpp"
 #include "controller/grid/laser_model.hpp"
+#include "controller/grid/sonar_gate.hpp"
 #include "controller/grid/sonar_model.hpp"
 #include "hal/frames.hpp"
 #include "hal/robot_config.hpp"
@@ -47,7 +48,10 @@ class SensorFuser {
   // motion between the scan and the frame (laser_turret_rad - encoder_turret_rad, both encoder
   // frame). Sonar and IR ranges are measured from the transducer on the turret ring, laser
   // ranges from the emitter. Performs no allocation.
-  FuseCounts fuse(EvidenceGrid& grid, const TurretPose& pose, const hal::SensorFrame& frame) const;
+  // With a gate (sweeps), sonar readings are held in it instead of fused, and laser rays are
+  // also reported to it; gate->fuse() fuses the sonar readings once the laser sets are in.
+  FuseCounts fuse(EvidenceGrid& grid, const TurretPose& pose, const hal::SensorFrame& frame,
+                  SonarGate* gate = nullptr) const;
 
   const SonarModel& sonar() const { return sonar_; }
   const IrModel& ir() const { return ir_; }

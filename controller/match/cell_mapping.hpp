@@ -4,14 +4,28 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 namespace magellan::controller::match {
+
+// cos and sin rounded to multiples of 2^-kRotationBits (an angle error below 1e-7 rad). With
+// that rounding, c u + s v + w / 2 is exact in double precision whenever u and v are
+// half-integers (lattice transforms), so the same lookup can be stepped in integers
+// (RotatedGridSet) and still agree bit for bit with the reference.
+inline constexpr int kRotationBits = 24;
 
 struct Rotation {
   double c = 1.0;
   double s = 0.0;
+  std::int64_t ci = std::int64_t{1} << kRotationBits;  // c * 2^kRotationBits
+  std::int64_t si = 0;
   Rotation() = default;
-  explicit Rotation(double theta) : c(std::cos(theta)), s(std::sin(theta)) {}
+  explicit Rotation(double theta)
+      : ci(std::llround(std::ldexp(std::cos(theta), kRotationBits))),
+        si(std::llround(std::ldexp(std::sin(theta), kRotationBits))) {
+    c = std::ldexp(static_cast<double>(ci), -kRotationBits);
+    s = std::ldexp(static_cast<double>(si), -kRotationBits);
+  }
 };
 
 // The recognition-grid cell containing R^-1 (u, v) for a width x height grid, or false when

@@ -60,6 +60,7 @@ bool GlobalSearch::start(const RotatedGridSet& rec, const PooledGrid& stored,
   rec_ = &rec;
   stored_ = &stored;
   request_ = request;
+  root_count_ = rec.window().count;
   const int w = options_.window_cells;
   lo_x_ = request.centre_x - w, hi_x_ = request.centre_x + w;
   lo_y_ = request.centre_y - w, hi_y_ = request.centre_y + w;
@@ -99,7 +100,8 @@ void GlobalSearch::begin_tree(Phase phase) {
   if (phase != Phase::kRunnerUp) return;
   // Seed the runner-up with every lattice transform already scored outside the neighbourhood.
   Node n;
-  for (n.k = 0; n.k < angle_count_; ++n.k) {
+  for (int i = 0; i < root_count_; ++i) {
+    n.k = rec_->window_angle(i);
     for (n.x = lo_x_; n.x <= hi_x_; ++n.x) {
       for (n.y = lo_y_; n.y <= hi_y_; ++n.y) {
         const int s = leaf(n);
@@ -113,15 +115,15 @@ SearchStatus GlobalSearch::step(std::int64_t budget) {
   std::int64_t used = 0;
   while (status_ == SearchStatus::kRunning) {
     if (phase_ == Phase::kRoots) {
-      if (next_root_ < angle_count_) {
+      if (next_root_ < root_count_) {
         if (used == budget) break;
         Node& r = roots_[next_root_];
-        r = Node{next_root_, lo_x_, lo_y_, hi_x_ + 1, hi_y_ + 1, root_level_, 0};
+        r = Node{rec_->window_angle(next_root_), lo_x_, lo_y_, hi_x_ + 1, hi_y_ + 1, root_level_, 0};
         r.bound = fast_score(*rec_, r.k, *stored_, r.level, r.x, r.y, request_.metric);
         ++used, ++fast_evaluations_, ++next_root_;
         continue;
       }
-      std::sort(roots_.begin(), roots_.end(), [](const Node& a, const Node& b) {
+      std::sort(roots_.begin(), roots_.begin() + root_count_, [](const Node& a, const Node& b) {
         return a.bound != b.bound ? a.bound > b.bound : a.k < b.k;
       });
       begin_tree(Phase::kBest);
@@ -181,10 +183,10 @@ SearchStatus GlobalSearch::step(std::int64_t budget) {
       parent_ = n, child_ = 0, expanding_ = true;
       continue;
     }
-    if (next_root_ < angle_count_) {
+    if (next_root_ < root_count_) {
       const Node& r = roots_[next_root_++];
       if (r.bound <= threshold()) {
-        next_root_ = angle_count_;  // sorted: no later root can beat the threshold either
+        next_root_ = root_count_;  // sorted: no later root can beat the threshold either
         continue;
       }
       if (phase_ == Phase::kRunnerUp && (r.level == 0 ? !leaf_distinct(r) : node_inside_best(r)))

@@ -4,8 +4,9 @@
 // Cartographer's fast correlative scan matcher, adapted to the three-state metric), then the
 // paper's hill climb on the reference metric for sub-cell, sub-degree refinement.
 //
-// Work is sliced: step(budget) spends at most `budget` evaluations and the result does not
-// depend on how the search was sliced. Phases:
+// Only the angles the RotatedGridSet was built for are searched (all of them, or the window
+// of a heading prior). Work is sliced: step(budget) spends at most `budget` evaluations and
+// the result does not depend on how the search was sliced. Phases:
 //   1. one bound per angle over the whole window (the roots), sorted by bound;
 //   2. depth-first branch-and-bound for the best lattice transform, children best-first,
 //      pruning nodes whose bound is <= the best score found (exact; ties keep the first found);
@@ -111,7 +112,7 @@ class GlobalSearch {
   int side_ = 0;  // 2 * window + 1
   int root_level_ = 0;
   std::vector<int> leaves_;  // lattice scores seen, kUnseen where not evaluated
-  std::vector<Node> roots_;  // one per angle, sorted by bound
+  std::vector<Node> roots_;  // one per angle searched, sorted by bound
   std::vector<Node> stack_;  // depth-first frontier (fixed capacity)
   HillClimb hill_;
   const RotatedGridSet* rec_ = nullptr;
@@ -121,6 +122,7 @@ class GlobalSearch {
   Phase phase_ = Phase::kRoots;
   bool below_floor_ = false;
   int lo_x_ = 0, lo_y_ = 0, hi_x_ = 0, hi_y_ = 0;
+  int root_count_ = 0;  // angles searched: those of rec's window
   int next_root_ = 0;
   bool expanding_ = false;
   Node parent_;

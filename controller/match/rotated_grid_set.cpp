@@ -2,6 +2,7 @@
 #include "controller/match/rotated_grid_set.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,16 +44,31 @@ int RotatedGridSet::nearest_index(double theta) const {
   return static_cast<int>(std::lround(steps)) % n;
 }
 
-bool RotatedGridSet::start(const grid::EvidenceGrid& rec) {
+AngleWindow RotatedGridSet::window_around(double centre, double half_width) const {
+  const int n = options_.angle_count;
+  const double step = hal::kTwoPi / n;
+  const double lo = std::ceil((centre - half_width) / step - 1e-9);
+  const double hi = std::floor((centre + half_width) / step + 1e-9);
+  if (!(hi >= lo)) return {nearest_index(centre), 1};
+  const int count = static_cast<int>(std::min<double>(n, hi - lo + 1.0));
+  const int first = static_cast<int>(((static_cast<long long>(lo) % n) + n) % n);
+  return {first, count};
+}
+
+bool RotatedGridSet::start(const grid::EvidenceGrid& rec, const AngleWindow& window) {
   status_ = SearchStatus::kIdle;
   rec_ = nullptr;
   if (rec.width() != width_ || rec.height() != height_) return false;
+  if (window.count < 1 || window.count > options_.angle_count || window.first < 0 ||
+      window.first >= options_.angle_count)
+    return false;
+  window_ = window;
   rec_ = &rec;
   content_x0_ = width_, content_x1_ = -1, content_y0_ = height_, content_y1_ = -1;
   for (int y = 0; y < height_; ++y) {
     for (int x = 0; x < width_; ++x) {
       const grid::CellState s = rec.state(x, y);
-      states_[y * width_ + x] = static_cast<std::uint8_t>(s);
+      states_[y * width_ + x] = s == grid::CellState::kOccupied ? 1 : s == grid::CellState::kFree ? 2 : 0;
       if (s == grid::CellState::kUnknown) continue;
       content_x0_ = std::min(content_x0_, x), content_x1_ = std::max(content_x1_, x);
       content_y0_ = std::min(content_y0_, y), content_y1_ = std::max(content_y1_, y);
@@ -65,15 +81,15 @@ bool RotatedGridSet::start(const grid::EvidenceGrid& rec) {
 
 SearchStatus RotatedGridSet::step(std::int64_t budget) {
   if (status_ != SearchStatus::kRunning) return status_;
-  for (std::int64_t used = 0; used < budget && next_ < options_.angle_count; ++used)
-    rotate(next_++);
-  if (next_ == options_.angle_count) status_ = SearchStatus::kDone;
+  for (std::int64_t used = 0; used < budget && next_ < window_.count; ++used)
+    rotate(window_angle(next_++));
+  if (next_ == window_.count) status_ = SearchStatus::kDone;
   return status_;
 }
 
 bool RotatedGridSet::prepare(const grid::EvidenceGrid& rec) {
   if (!start(rec)) return false;
-  step(options_.angle_count);
+  step(window_.count);
   return true;
 }
 
@@ -121,17 +137,40 @@ void RotatedGridSet::rotate(int k) {
       const int row_x1 = std::min(x1, static_cast<int>(std::ceil(uhi + half - 0.5)) + 2);
       std::uint64_t* occ = base + static_cast<std::size_t>(my) * 2 * words_;
       std::uint64_t* fre = occ + words_;
-      for (int mx = row_x0; mx <= row_x1; ++mx) {
-        const double u = mx + 0.5 - 0.5 * span_;
-        int sx = 0, sy = 0;
-        if (!source_cell(rot, u, v, width_, height_, sx, sy)) continue;
-        const auto s = static_cast<grid::CellState>(states_[sy * width_ + sx]);
-        if (s == grid::CellState::kUnknown) continue;
+      // source_cell() stepped in integers: in units of 2^-(kRotationBits + 1) cells,
+      // X = c (2u) + s (2v) + w 2^kRotationBits and Y = c (2v) - s (2u) + h 2^kRotationBits,
+      // exact, so floor(X) is X >> (kRotationBits + 1) just as the double lookup rounds it.
+      const std::int64_t u2 = 2 * row_x0 + 1 - span_;
+      const std::int64_t v2 = 2 * my + 1 - span_;
+      std::int64_t xi = rot.ci * u2 + rot.si * v2 + (std::int64_t{width_} << kRotationBits);
+      std::int64_t yi = rot.ci * v2 - rot.si * u2 + (std::int64_t{height_} << kRotationBits);
+      const std::int64_t dxi = 2 * rot.ci, dyi = -2 * rot.si;
+      // Branch-free per cell: a word of each plane is gathered in registers and stored when
+      // the row moves to the next word.
+      int word = (64 + row_x0) >> 6;
+      std::uint64_t ow = 0, fw = 0;
+      for (int mx = row_x0; mx <= row_x1; ++mx, xi += dxi, yi += dyi) {
         const int bit = 64 + mx;
-        (s == grid::CellState::kOccupied ? occ : fre)[bit >> 6] |= std::uint64_t{1} << (bit & 63);
-        if (e.empty) e = Extent{false, my, my, mx, mx};
+        if ((bit >> 6) != word) {
+          occ[word] |= ow, fre[word] |= fw;
+          ow = fw = 0, word = bit >> 6;
+        }
+        const std::int64_t sx = xi >> (kRotationBits + 1), sy = yi >> (kRotationBits + 1);
+        const bool inside = sx >= 0 && sy >= 0 && sx < width_ && sy < height_;
+        const std::uint64_t code = states_[inside ? sy * width_ + sx : 0] & (inside ? 3u : 0u);
+        ow |= (code & 1u) << (bit & 63);
+        fw |= (code >> 1) << (bit & 63);
+      }
+      occ[word] |= ow, fre[word] |= fw;
+      // The extent, from the row's words.
+      for (int w = (64 + row_x0) >> 6; w <= word; ++w) {
+        const std::uint64_t any = occ[w] | fre[w];
+        if (any == 0) continue;
+        const int first = 64 * w + std::countr_zero(any) - 64;
+        const int last = 64 * w + 63 - std::countl_zero(any) - 64;
+        if (e.empty) e = Extent{false, my, my, first, last};
         e.row_hi = my;
-        e.col_lo = std::min(e.col_lo, mx), e.col_hi = std::max(e.col_hi, mx);
+        e.col_lo = std::min(e.col_lo, first), e.col_hi = std::max(e.col_hi, last);
       }
     }
   }

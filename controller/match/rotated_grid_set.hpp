@@ -26,6 +26,12 @@ struct RotatedGridSetOptions {
 
 const char* validate(const RotatedGridSetOptions& options);
 
+// A run of consecutive angle indices, first, first + 1, ... (mod angle_count), count of them.
+struct AngleWindow {
+  int first = 0;
+  int count = 0;
+};
+
 class RotatedGridSet {
  public:
   // Sized for recognition grids of grid_width x grid_height cells (both even, so the grid
@@ -36,7 +42,9 @@ class RotatedGridSet {
 
   // Begins building the copies of `rec` (borrowed: it must stay unchanged until the next
   // start). Returns false, and stays idle, when rec's size differs from the one constructed for.
-  bool start(const grid::EvidenceGrid& rec);
+  bool start(const grid::EvidenceGrid& rec) { return start(rec, all_angles()); }
+  // Only the copies of `window` (a heading prior): searches then visit only those angles.
+  bool start(const grid::EvidenceGrid& rec, const AngleWindow& window);
   // Builds up to `budget` copies (one work unit each). Result does not depend on the slicing.
   SearchStatus step(std::int64_t budget);
   // start() then every step.
@@ -48,6 +56,13 @@ class RotatedGridSet {
   double angle(int k) const;
   // Nearest angle index to theta.
   int nearest_index(double theta) const;
+  AngleWindow all_angles() const { return {0, options_.angle_count}; }
+  // The angles within half_width of centre (at least the nearest one).
+  AngleWindow window_around(double centre, double half_width) const;
+  // The angles built by the last start(); the copies of the others are stale.
+  const AngleWindow& window() const { return window_; }
+  int built() const { return next_; }  // copies of the window built so far
+  int window_angle(int i) const { return (window_.first + i) % options_.angle_count; }
 
   int grid_width() const { return width_; }
   int grid_height() const { return height_; }
@@ -75,10 +90,11 @@ class RotatedGridSet {
   int words_ = 0;
   std::vector<std::uint64_t> planes_;
   std::vector<Extent> extents_;
-  std::vector<std::uint8_t> states_;  // scratch: rec's cell states
+  std::vector<std::uint8_t> states_;  // scratch: rec's cells, 1 occupied, 2 free, 0 unknown
   const grid::EvidenceGrid* rec_ = nullptr;
   int content_x0_ = 0, content_x1_ = -1, content_y0_ = 0, content_y1_ = -1;
-  int next_ = 0;
+  AngleWindow window_;
+  int next_ = 0;  // copies of the window built
   SearchStatus status_ = SearchStatus::kIdle;
 };
 

@@ -24,6 +24,8 @@ void RecognizerOptions::validate() const {
   if (!(min_agreement >= 0.0 && min_agreement <= 1.0))
     throw std::invalid_argument("recognizer min_agreement must be in [0, 1]");
   if (min_margin < 0) throw std::invalid_argument("recognizer min_margin must be >= 0");
+  if (!(prior_window_rad >= 0.0 && prior_window_rad <= hal::kPi))
+    throw std::invalid_argument("recognizer prior_window must be in [0, 180] deg");
 }
 
 namespace {
@@ -46,7 +48,7 @@ Recognizer::Recognizer(const RecognizerOptions& options, int max_places, int w, 
 }
 
 void Recognizer::start(const grid::EvidenceGrid& rec, const core::WorldMap& map,
-                       double heading_prior_rad) {
+                       std::optional<double> heading_prior_rad) {
   rec_ = &rec;
   map_ = &map;
   stored_.clear();
@@ -58,10 +60,14 @@ void Recognizer::start(const grid::EvidenceGrid& rec, const core::WorldMap& map,
   rotating_ = false;
   if (stored_.empty()) return finish();
   if (options_.matcher == Matcher::kFast) {
-    rotating_ = rotated_.start(rec);
+    rotating_ = rotated_.start(
+        rec, heading_prior_rad
+                 ? rotated_.window_around(*heading_prior_rad, options_.prior_window_rad)
+                 : rotated_.all_angles());
     if (!rotating_) return finish();
   } else if (!search_.start_paper(rec, stored_, match::Metric::kThreeState,
-                                  match::CellTransform{0.0, 0.0, heading_prior_rad})) {
+                                  match::CellTransform{0.0, 0.0,
+                                                       heading_prior_rad.value_or(0.0)})) {
     return finish();
   }
 }
@@ -71,8 +77,9 @@ match::SearchStatus Recognizer::step(std::int64_t budget) {
   // Each slice goes to one stage; what it leaves over waits for the next tick, so the work
   // done is the same at any budget.
   if (rotating_) {
+    const int before = rotated_.built();
     const match::SearchStatus st = rotated_.step(budget);
-    rotation_work_ += std::min<std::int64_t>(budget, rotated_.angle_count());
+    rotation_work_ += rotated_.built() - before;
     if (st == match::SearchStatus::kDone) {
       rotating_ = false;
       if (!search_.start(rotated_, stored_, match::Metric::kThreeState)) finish();

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "controller/core/world_map.hpp"
@@ -42,6 +43,9 @@ struct RecognizerOptions {
   // Score lead of the best place over the next place, and of the best pose over a distinct
   // pose of the same place, below which the answer is "ambiguous" (cells).
   int min_margin = 25;
+  // Fast matcher given a heading prior: headings searched either side of it (the paper's
+  // +-5 deg, and a degree more for the refinement to settle in).
+  double prior_window_rad = hal::deg_to_rad(6.0);
 
   void validate() const;  // throws std::invalid_argument
 };
@@ -74,9 +78,11 @@ class Recognizer {
   Recognizer& operator=(const Recognizer&) = delete;
 
   // Begins matching `rec` against every place of `map` (both borrowed until done).
-  // heading_prior_rad: expected rotation of the recognition grid relative to the place grids
-  // (the paper matcher starts there; the fast matcher needs none).
-  void start(const grid::EvidenceGrid& rec, const core::WorldMap& map, double heading_prior_rad);
+  // heading_prior_rad, when known: expected rotation of the recognition grid relative to the
+  // place grids. The paper matcher starts there (at 0 without one); the fast matcher then
+  // searches only within prior_window_rad of it (all 360 deg without one).
+  void start(const grid::EvidenceGrid& rec, const core::WorldMap& map,
+             std::optional<double> heading_prior_rad);
   // Spends at most `budget` work units (match evaluations, rotated copies).
   match::SearchStatus step(std::int64_t budget);
   match::SearchStatus status() const { return status_; }

@@ -78,7 +78,7 @@ TEST_CASE("recognition gives identical results at 1 or 7 or unlimited work per s
 
   auto run = [&](std::int64_t budget, int* slices) {
     controller::recognition::Recognizer r(ControllerOptions{}.recognition, 32, 128, 128);
-    r.start(ctl.recognition_grid(), ctl.map(), 0.0);
+    r.start(ctl.recognition_grid(), ctl.map(), std::nullopt);
     *slices = 0;
     while (r.step(budget) != controller::match::SearchStatus::kDone) ++*slices;
     return r.result();

@@ -132,3 +132,27 @@ TEST_CASE("angle set covers 360 degrees", "[unit]") {
   CHECK(set.span() >= 184);
   CHECK_THROWS_AS(RotatedGridSet({360}, 127, 128), std::invalid_argument);
 }
+
+TEST_CASE("an angle window holds the angles within its half width, wrapping at 360", "[unit]") {
+  RotatedGridSet set({360}, 128, 128);
+  auto w = set.window_around(0.0, hal::deg_to_rad(6.0));
+  CHECK(w.first == 354);
+  CHECK(w.count == 13);
+  const controller::grid::EvidenceGrid empty;
+  REQUIRE(set.start(empty, w));
+  CHECK(set.window_angle(0) == 354);
+  CHECK(set.window_angle(6) == 0);
+  CHECK(set.window_angle(12) == 6);
+  w = set.window_around(hal::deg_to_rad(90.4), hal::deg_to_rad(2.0));
+  CHECK(w.first == 89);
+  CHECK(w.count == 4);  // 89, 90, 91, 92
+  w = set.window_around(hal::deg_to_rad(10.5), 0.0);  // no lattice angle inside: the nearest
+  CHECK(w.count == 1);
+  CHECK((w.first == 10 || w.first == 11));
+  CHECK(set.window_around(0.0, hal::kPi).count == 360);
+  CHECK_FALSE(set.start(empty, {0, 0}));
+  CHECK_FALSE(set.start(empty, {360, 1}));
+  CHECK(set.start(empty, {358, 5}));
+  CHECK(set.step(100) == controller::match::SearchStatus::kDone);
+  CHECK(set.built() == 5);
+}

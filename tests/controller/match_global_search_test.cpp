@@ -204,3 +204,52 @@ TEST_CASE("global search gives the same result however it is sliced", "[unit]") 
     }
   }
 }
+
+TEST_CASE("a heading prior window searches only its angles, exactly", "[integration]") {
+  hal::Rng rng(37);
+  EvidenceGridOptions small;
+  small.width = small.height = 64;
+  for (int trial = 0; trial < 4; ++trial) {
+    Place stored(small), rec(small);
+    sweep_place(stored, rng);
+    rec.scene = stored.scene;
+    const double truth = rng.uniform(-3.1, 3.1);
+    sweep_place(rec, rng, {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), truth});
+    RotatedGridSet full({72}, 64, 64), windowed({72}, 64, 64);
+    REQUIRE(full.prepare(rec.grid));
+    // The 5 deg steps within 30 deg of a centre near the truth (off the lattice: 12 of them),
+    // across the +-180 deg seam in some trials.
+    const controller::match::AngleWindow w =
+        windowed.window_around(truth + 0.05, hal::deg_to_rad(30.0));
+    REQUIRE(w.count == 12);
+    REQUIRE(windowed.start(rec.grid, w));
+    REQUIRE(windowed.step(1000) == SearchStatus::kDone);
+    CHECK(windowed.built() == 12);
+    GlobalSearchOptions o;
+    o.window_cells = 3;
+    o.refine = false;
+    o.distinct_offset_cells = 2;
+    PooledGrid pooled({GlobalSearch::required_block(3)}, 64, 64);
+    REQUIRE(pooled.prepare(stored.grid));
+    GlobalSearch search(o, 72);
+    const MatchResult r = run(search, windowed, pooled, Metric::kThreeState, 1 << 30);
+    REQUIRE(r.valid);
+    const int bk = windowed.nearest_index(r.transform.theta);
+    bool inside = false;
+    int best = -1;
+    for (int i = 0; i < w.count; ++i) {
+      const int k = windowed.window_angle(i);
+      inside = inside || k == bk;
+      for (int x = -3; x <= 3; ++x)
+        for (int y = -3; y <= 3; ++y) {
+          // The windowed copies are the full set's copies at those angles.
+          const int s = controller::match::fast_score(full, k, pooled, 0, x, y, Metric::kThreeState);
+          REQUIRE(controller::match::fast_score(windowed, k, pooled, 0, x, y, Metric::kThreeState) == s);
+          best = std::max(best, s);
+        }
+    }
+    CHECK(inside);
+    CHECK(r.score == best);
+    CHECK(angle_error(r.transform.theta, truth) <= hal::deg_to_rad(5.0));
+  }
+}
