@@ -69,6 +69,8 @@ bool GlobalSearch::start(const RotatedGridSet& rec, const PooledGrid& stored,
   runner_ = Node{}, runner_.bound = -1;
   fast_evaluations_ = best_evaluations_ = spent_ = 0;
   next_root_ = 0;
+  probed_ = 0;
+  if (request_.probe_roots > 0) request_.best_only = true;
   phase_ = Phase::kRoots;
   status_ = SearchStatus::kRunning;
   return true;
@@ -196,6 +198,7 @@ SearchStatus GlobalSearch::step(std::int64_t budget) {
         if (leaf(c) == kUnseen) leaf(c) = c.bound;
         if (phase_ == Phase::kBest && c.bound > best_.bound) best_ = c;
         if (phase_ == Phase::kRunnerUp && c.bound > runner_.bound) runner_ = c;
+        if (request_.probe_roots > 0 && ++probed_ == request_.probe_roots) next_root_ = root_count_;
         continue;
       }
       stack_.push_back(r);
@@ -209,7 +212,13 @@ SearchStatus GlobalSearch::step(std::int64_t budget) {
 
 void GlobalSearch::finish_expansion() {
   expanding_ = false;
-  if (parent_.level - 1 == 0) return;  // leaves were handled as they were scored
+  if (parent_.level - 1 == 0) {  // leaves were handled as they were scored
+    if (request_.probe_roots > 0) {  // a probe follows one descent per root
+      stack_.clear();
+      if (++probed_ == request_.probe_roots) next_root_ = root_count_;
+    }
+    return;
+  }
   int order[4] = {0, 1, 2, 3};
   std::sort(order, order + 4, [&](int a, int b) {
     if (child_valid_[a] != child_valid_[b]) return child_valid_[a];

@@ -64,6 +64,10 @@ class GlobalSearch {
     // passes the second-best score of the grids searched so far).
     int floor_score = -1;
     bool best_only = false;  // stop after the best lattice transform: no runner-up, no refinement
+    // > 0: a probe, not a search. Only the this many best roots are followed, each straight
+    // down its best children to the first leaves, and the result is the best leaf seen: a
+    // lower bound of the exact best, cheaply (implies best_only).
+    int probe_roots = 0;
   };
   // Begins a search of `rec` against `stored`. Both are borrowed until done. Returns false, and
   // stays idle, when they are not ready, not compatible, rec has another angle count, or
@@ -124,6 +128,7 @@ class GlobalSearch {
   int lo_x_ = 0, lo_y_ = 0, hi_x_ = 0, hi_y_ = 0;
   int root_count_ = 0;  // angles searched: those of rec's window
   int next_root_ = 0;
+  int probed_ = 0;  // roots followed by a probe
   bool expanding_ = false;
   Node parent_;
   int child_ = 0;

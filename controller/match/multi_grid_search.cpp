@@ -1,6 +1,7 @@
 // Recognition over all stored grids (paper 2.3), exact for the two best grids.
 #include "controller/match/multi_grid_search.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace magellan::controller::match {
@@ -19,8 +20,12 @@ HillClimbOptions paper_recognition_options() {
 MultiGridSearch::MultiGridSearch(const MultiGridSearchOptions& options, int angle_count)
     : options_(options), search_(options.search, angle_count), hill_(options.paper) {
   if (options_.max_grids < 1) throw std::invalid_argument("max_grids must be >= 1");
+  if (options_.probe_roots < 0) throw std::invalid_argument("probe_roots must be >= 0");
+  if (options_.place_margin_cap < 1) throw std::invalid_argument("place_margin_cap must be >= 1");
   stored_.reserve(options_.max_grids);
   lattice_.reserve(options_.max_grids);
+  probes_.reserve(options_.max_grids);
+  order_.reserve(options_.max_grids);
 }
 
 bool MultiGridSearch::begin(std::span<const PooledGrid* const> stored, bool need_blocks) {
@@ -40,6 +45,11 @@ bool MultiGridSearch::begin(std::span<const PooledGrid* const> stored, bool need
   }
   stored_.assign(stored.begin(), stored.end());
   lattice_.assign(stored.size(), -1);
+  probes_.assign(stored.size(), -1);
+  order_.resize(stored.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
+  probe_floor_ = -1;
+  probing_ = !paper_ && options_.probe_roots > 0 && stored.size() >= 3;
   status_ = stored_.empty() ? SearchStatus::kDone : SearchStatus::kRunning;
   if (!stored_.empty()) start_next();
   return true;
@@ -67,13 +77,20 @@ bool MultiGridSearch::start_paper(const grid::EvidenceGrid& rec,
 
 int MultiGridSearch::place_margin() const {
   if (best_ < 0) return 0;
-  return lattice_[best_] - (second_ >= 0 ? lattice_[second_] : 0);
+  if (second_ < 0) return stored_.size() > 1 ? options_.place_margin_cap : lattice_[best_];
+  return std::min(lattice_[best_] - lattice_[second_], options_.place_margin_cap);
 }
 
 // Begins the search of grid next_ (or the winner's full search once every grid is done).
 void MultiGridSearch::start_next() {
   if (paper_) {
     hill_.start(*rec_grid_, *stored_[next_]->grid(), metric_, initial_);
+    return;
+  }
+  if (probing_) {
+    GlobalSearch::Request r{metric_};
+    r.probe_roots = options_.probe_roots;
+    search_.start(*rec_, *stored_[next_], r);
     return;
   }
   if (next_ == static_cast<int>(stored_.size())) {
@@ -83,16 +100,26 @@ void MultiGridSearch::start_next() {
   }
   GlobalSearch::Request r{metric_};
   r.best_only = true;
-  r.floor_score = second_ >= 0 ? lattice_[second_] : -1;
-  search_.start(*rec_, *stored_[next_], r);
+  // Ties go to the grid taught first, so a grid before the second best may still take its
+  // place with an equal score.
+  const int g = order_[next_];
+  const int second = second_ >= 0 ? lattice_[second_] - (g < second_ ? 1 : 0) : -1;
+  const int capped = best_ >= 0 ? lattice_[best_] - options_.place_margin_cap : -1;
+  r.floor_score = std::max({second, probe_floor_, capped});
+  search_.start(*rec_, *stored_[g], r);
+}
+
+bool MultiGridSearch::beats(int g, int h) const {
+  return h < 0 || lattice_[g] > lattice_[h] || (lattice_[g] == lattice_[h] && g < h);
 }
 
 void MultiGridSearch::record(int score) {
-  lattice_[next_] = score;
-  if (best_ < 0 || score > lattice_[best_]) {
-    second_ = best_, best_ = next_;
-  } else if (second_ < 0 || score > lattice_[second_]) {
-    second_ = next_;
+  const int g = order_[next_];
+  lattice_[g] = score;
+  if (beats(g, best_)) {
+    second_ = best_, best_ = g;
+  } else if (beats(g, second_)) {
+    second_ = g;
   }
 }
 
@@ -106,7 +133,7 @@ SearchStatus MultiGridSearch::step(std::int64_t budget) {
       if (s != SearchStatus::kDone) break;
       evaluations_ += hill_.evaluations();
       record(hill_.result().score);
-      if (best_ == next_) winner_ = hill_.result();
+      if (best_ == order_[next_]) winner_ = hill_.result();
       if (++next_ == static_cast<int>(stored_.size()))
         status_ = SearchStatus::kDone;
       else
@@ -118,6 +145,27 @@ SearchStatus MultiGridSearch::step(std::int64_t budget) {
     used += search_.evaluations_so_far() - before;
     if (s != SearchStatus::kDone) break;
     evaluations_ += search_.result().evaluations;
+    if (probing_) {
+      probes_[next_] = search_.lattice_score();
+      if (++next_ == static_cast<int>(stored_.size())) {
+        // At least two grids score this much or more (their probes did), so a grid that
+        // cannot reach it is not among the two best.
+        int top = -1, second = -1;
+        for (const int p : probes_) {
+          if (p > top) second = top, top = p;
+          else if (p > second) second = p;
+        }
+        probe_floor_ = second - 1;
+        probing_ = false;
+        next_ = 0;
+        // Highest probe first: the two best grids are likely scanned first, and their exact
+        // scores prune the others soonest.
+        std::stable_sort(order_.begin(), order_.end(),
+                         [&](int a, int b) { return probes_[a] > probes_[b]; });
+      }
+      start_next();
+      continue;
+    }
     if (final_) {
       winner_ = search_.result();
       status_ = SearchStatus::kDone;

@@ -1,8 +1,11 @@
 // Place recognition against every stored grid (paper 2.3: "the system repeats this process for
 // each of the stored grids and selects the grid with the highest match score"), with the
-// global search of match/global_search.hpp per grid. Grids are searched in order, each pruned
-// against the second-best lattice score of the grids before it, so the two best grids get
-// exact lattice scores and the others are only shown not to be among them. The winner is then
+// global search of match/global_search.hpp per grid. Grids are searched one by one, each
+// pruned against the second-best lattice score of the grids before it (and, from the start,
+// against a floor from cheap probes of every grid, which also set the order: most promising
+// first, and against the best so far minus the margin cap), so the best grid, and the second
+// when it comes within the cap, get exact lattice scores and the others are only shown not to
+// be among them. Equal scores rank by teaching order, whatever the scanning order. The winner is then
 // searched again in full: its heading runner-up and the hill-climb refinement.
 //
 // The paper's own recognition is selectable too (start_paper): a hill climb per stored grid
@@ -28,6 +31,14 @@ struct MultiGridSearchOptions {
   GlobalSearchOptions search;  // start(): per grid window, runner-up neighbourhood, refinement
   HillClimbOptions paper = paper_recognition_options();  // start_paper(): the climb per grid
   int max_grids = 256;  // capacity: stored grids one recognition can take
+  // With three grids or more, each is first probed (GlobalSearch::Request::probe_roots) for a
+  // lower bound of its best score. The second-highest bound is a floor no grid below it can be
+  // among the two best, so scanning prunes at it from the first grid on. 0 = no probes.
+  int probe_roots = 8;
+  // Place margins are exact up to this many cells and reported as this beyond it: once a grid
+  // scores this far above the rest, they are pruned at best - cap rather than searched for
+  // the exact runner-up (the ambiguity threshold is far below it).
+  int place_margin_cap = 300;
 };
 
 class MultiGridSearch {
@@ -53,16 +64,19 @@ class MultiGridSearch {
   int second_index() const { return second_; }  // -1 when there is one grid
   // The winner's full result (refined transform, runner-up heading within the winner).
   const MatchResult& best() const { return winner_; }
-  // Lattice score of grid i when it is one of the two best, else -1 (it could not beat them);
+  // Lattice score of grid i when it is one of the two best (the second only while within the
+  // margin cap of the best), else -1 or its score (it was shown not to beat them);
   // with start_paper(), the climb's score of every grid.
   int lattice_score(int i) const { return lattice_[i]; }
-  // Winner's lattice score minus the second grid's: how clearly the place was recognized.
+  // Winner's lattice score minus the second grid's, at most place_margin_cap: how clearly the
+  // place was recognized.
   int place_margin() const;
   std::int64_t evaluations() const { return evaluations_; }
 
  private:
   bool begin(std::span<const PooledGrid* const> stored, bool need_blocks);
-  void record(int score);
+  void record(int score);         // the scanned grid order_[next_] scored `score`
+  bool beats(int g, int h) const;  // grid g ranks above grid h (-1: none)
   void start_next();
 
   MultiGridSearchOptions options_;
@@ -76,6 +90,10 @@ class MultiGridSearch {
   const RotatedGridSet* rec_ = nullptr;
   Metric metric_ = Metric::kThreeState;
   SearchStatus status_ = SearchStatus::kIdle;
+  bool probing_ = false;  // the probes are running (grid next_)
+  int probe_floor_ = -1;  // second-highest probe score - 1
+  std::vector<int> probes_;
+  std::vector<int> order_;  // grids in scanning order (teaching order, or by probe once probed)
   int next_ = 0;        // grid being scanned; == size once the winner's full search runs
   bool final_ = false;  // the winner's full search is running
   int best_ = -1, second_ = -1;

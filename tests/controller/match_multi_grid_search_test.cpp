@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <memory>
@@ -75,16 +76,21 @@ TEST_CASE("recognition among several places: right place, exact two best", "[int
       alone.push_back(single.lattice_score());
       alone_evaluations += single.result().evaluations;
     }
-    const int second = multi.second_index();
-    REQUIRE(second >= 0);
+    const int cap = controller::match::MultiGridSearchOptions{}.place_margin_cap;
     CHECK(multi.lattice_score(place) == alone[place]);
-    CHECK(multi.lattice_score(second) == alone[second]);
+    int runner = -1;  // the exact second-best grid
     for (int i = 0; i < 6; ++i) {
-      if (i == place || i == second) continue;
-      CHECK(alone[i] <= alone[second]);
+      if (i == place) continue;
+      CHECK(alone[i] < alone[place]);
       CHECK((multi.lattice_score(i) == -1 || multi.lattice_score(i) == alone[i]));
+      if (runner < 0 || alone[i] > alone[runner]) runner = i;
     }
-    CHECK(multi.place_margin() == alone[place] - alone[second]);
+    // The margin is exact below the cap, and the cap beyond it.
+    CHECK(multi.place_margin() == std::min(alone[place] - alone[runner], cap));
+    if (alone[place] - alone[runner] < cap) {
+      CHECK(multi.second_index() == runner);
+      CHECK(multi.lattice_score(runner) == alone[runner]);
+    }
     CHECK(multi.best().score >= alone[place]);
     CHECK(multi.evaluations() < alone_evaluations);  // the floor prunes the losing places
   }
@@ -147,4 +153,55 @@ TEST_CASE("the paper's matcher recognizes a place within its heading prior", "[i
   for (int i = 0; i < 5; ++i) CHECK(multi.lattice_score(i) > 0);  // every grid scored
   CHECK(multi.place_margin() > 0);
   CHECK(multi.best().reference_evaluations == multi.best().evaluations);
+}
+
+TEST_CASE("probing first changes the work, not the answer, ties included", "[integration]") {
+  hal::Rng rng(47);
+  const Places places = make_places(rng, 5);
+  // Place 2 is stored twice (indices 2 and 5): equal scores must go to the one taught first.
+  std::vector<const PooledGrid*> stored = places.pointers;
+  stored.push_back(places.pointers[2]);
+  const hal::RobotConfig robot = hal::default_robot_config();
+  const controller::grid::SensorFuser fuser({}, robot);
+  RotatedGridSet set({360}, 128, 128);
+  controller::match::MultiGridSearchOptions plain;
+  plain.probe_roots = 0;
+  MultiGridSearch without(plain, 360), with({}, 360);
+  std::int64_t work_without = 0, work_with = 0;
+  for (int trial = 0; trial < 10; ++trial) {
+    const int place = trial % 5;
+    const hal::Pose2 at{rng.uniform(-0.4, 0.4), rng.uniform(-0.4, 0.4), rng.uniform(-3.1, 3.1)};
+    EvidenceGrid rec;
+    controller::testing::sweep(rec, fuser, robot, places.scenes[place], at, at);
+    REQUIRE(set.prepare(rec));
+    for (MultiGridSearch* m : {&without, &with}) {
+      REQUIRE(m->start(set, stored, Metric::kThreeState));
+      m->step(INT64_MAX);
+      REQUIRE(m->status() == SearchStatus::kDone);
+    }
+    INFO("trial " << trial);
+    CHECK(with.best_index() == without.best_index());
+    CHECK(with.lattice_score(with.best_index()) == without.lattice_score(without.best_index()));
+    CHECK(with.place_margin() == without.place_margin());
+    if (with.place_margin() < plain.place_margin_cap) {  // the runner-up is exact too
+      CHECK(with.second_index() == without.second_index());
+      CHECK(with.lattice_score(with.second_index()) ==
+            without.lattice_score(without.second_index()));
+    }
+    CHECK(with.best().score == without.best().score);
+    CHECK(with.best().transform.x == without.best().transform.x);
+    CHECK(with.best().transform.y == without.best().transform.y);
+    CHECK(with.best().transform.theta == without.best().transform.theta);
+    CHECK(with.best().margin == without.best().margin);
+    if (place == 2) {  // a tie: exact, and the grid taught first wins
+      CHECK(with.best_index() == 2);
+      CHECK(with.second_index() == 5);
+      CHECK(with.place_margin() == 0);
+      CHECK(without.best_index() == 2);
+      CHECK(without.second_index() == 5);
+    }
+    work_without += without.evaluations();
+    work_with += with.evaluations();
+  }
+  CHECK(work_with < work_without);
 }
