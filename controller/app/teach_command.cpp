@@ -64,7 +64,9 @@ void run_teach(const TeachArgs& a) {
   std::cout << places.render() << '\n';
   std::cout << rep.links << " directed links, " << rep.transforms << " room transforms; "
             << fixed(rep.sweep_seconds_mean, 1) << " s simulated per sweep, "
-            << fixed(rep.simulated_seconds, 0) << " s in all\n";
+            << fixed(rep.simulated_seconds, 0) << " s in all\n"
+            << rep.sonar_dropped << " of " << rep.sonar_readings
+            << " sonar readings dropped: echoes from beyond the laser's nearest surface in the cone\n";
   std::cout << "wrote " << a.db << '\n';
 }
 

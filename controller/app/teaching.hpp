@@ -20,6 +20,8 @@ struct TeachReport {
   int links = 0;
   int transforms = 0;
   double sweep_seconds_mean = 0.0;  // simulated time per sweep
+  int sonar_readings = 0;           // sonar readings the sweeps took
+  int sonar_dropped = 0;            // ... of which beyond the laser's nearest surface (dropped)
   double simulated_seconds = 0.0;   // all teaching
   bool loaded = false;              // the map came from a database, not from teaching
 };
