@@ -36,7 +36,10 @@ const LocalizerOptions& checked(const LocalizerOptions& o) {
 
 Localizer::Localizer(const LocalizerOptions& options, int grids,
                      const grid::EvidenceGridOptions& grid, const hal::RobotConfig& robot)
-    : options_(checked(options)), fuser_(options.fusion, robot), registration_(options.registration) {
+    : options_(checked(options)),
+      fuser_(options.fusion, robot),
+      registration_(options.registration),
+      memory_(options.adapt_map ? grid.width * grid.height : 0) {
   if (grids < 1) throw std::invalid_argument("localizer needs at least one short-term grid");
   slots_.reserve(static_cast<std::size_t>(grids));
   for (int i = 0; i < grids; ++i) slots_.push_back(Slot{grid::EvidenceGrid(grid), {}, 0.0, SlotState::kFree});
@@ -122,9 +125,18 @@ bool Localizer::step(grid::EvidenceGrid& room, std::int64_t work_budget) {
     ++stats_.accepted;
     stats_.recovered += r.recovery;
     rejected_in_row_ = 0;
-    if (options_.adapt_map)
-      stats_.adapted_cells += static_cast<std::uint64_t>(adapt_room_grid(
-          room, s.grid, match::from_pose(r.found, room.resolution()), options_.adaptation));
+    const MapAdaptationOptions& ad = options_.adaptation;
+    const bool confirms = r.status == RegistrationStatus::kAccepted && !r.recovery &&
+                          (r.found.translation() - r.origin.translation()).norm() <=
+                              ad.max_correction_m &&
+                          std::abs(hal::wrap_angle(r.found.theta - r.origin.theta)) <=
+                              ad.max_correction_rad;
+    if (options_.adapt_map && confirms) {
+      if (memory_room_ != &room) memory_.clear(), memory_room_ = &room;  // another room
+      stats_.adapted_cells += static_cast<std::uint64_t>(
+          adapt_room_grid(room, s.grid, match::from_pose(r.found, room.resolution()),
+                          options_.adaptation, &memory_, s.start_distance));
+    }
   } else {
     ++stats_.rejected;
     if (r.status != RegistrationStatus::kFeatureless) ++rejected_in_row_;

@@ -137,6 +137,8 @@ class Localizer {
   double next_start_ = 0.0;  // odometry distance at which the next grid starts
   bool scheduled_ = false;   // next_start_ is set (false right after a reset)
   int rejected_in_row_ = 0;  // registrations rejected since the last accepted one
+  AdaptationMemory memory_;  // adaptation votes of the room grid last adapted
+  const grid::EvidenceGrid* memory_room_ = nullptr;
   LocalizerStats stats_;
 };
 

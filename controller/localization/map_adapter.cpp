@@ -1,6 +1,7 @@
 // Bounded-weight map adaptation (beyond paper 2.4).
 #include "controller/localization/map_adapter.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "controller/match/cell_mapping.hpp"
@@ -11,6 +12,11 @@ const char* validate(const MapAdaptationOptions& o) {
   if (!(o.weight > 0.0 && o.weight <= 1.0)) return "map adaptation weight must be in (0, 1]";
   if (o.max_step < 1) return "map adaptation max_step must be >= 1";
   if (o.min_evidence < 1) return "map adaptation min_evidence must be >= 1";
+  if (!(o.max_correction_m >= 0.0)) return "adaptation max_correction_m must be >= 0";
+  if (!(o.max_correction_rad >= 0.0)) return "adaptation max_correction_rad must be >= 0";
+  if (o.persist_passes < 1 || o.persist_passes > 255)
+    return "adaptation persist_passes must be in [1, 255]";
+  if (!(o.vote_spacing_m >= 0.0)) return "adaptation vote_spacing_m must be >= 0";
   return nullptr;
 }
 
@@ -28,10 +34,31 @@ bool occupied_near(const grid::EvidenceGrid& g, int x, int y) {
   return false;
 }
 
+constexpr float kNever = -1e30f;
+
 }  // namespace
 
+AdaptationMemory::AdaptationMemory(int cells)
+    : votes_(static_cast<std::size_t>(cells), 0), last_vote_m_(static_cast<std::size_t>(cells), kNever) {}
+
+void AdaptationMemory::clear() {
+  std::fill(votes_.begin(), votes_.end(), std::uint8_t{0});
+  std::fill(last_vote_m_.begin(), last_vote_m_.end(), kNever);
+}
+
+int AdaptationMemory::vote(int i, double travelled_m, double spacing_m) {
+  const auto k = static_cast<std::size_t>(i);
+  if (votes_[k] == 0 || travelled_m - last_vote_m_[k] >= spacing_m) {
+    if (votes_[k] < 255) ++votes_[k];
+    last_vote_m_[k] = static_cast<float>(travelled_m);
+  }
+  return votes_[k];
+}
+
 int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_term,
-                    const match::CellTransform& t, const MapAdaptationOptions& o) {
+                    const match::CellTransform& t, const MapAdaptationOptions& o,
+                    AdaptationMemory* memory, double travelled_m) {
+  if (memory != nullptr && memory->cells() != room.width() * room.height()) memory = nullptr;
   const match::Rotation rot(t.theta);
   const int w = room.width(), h = room.height();
   const int prior = short_term.prior();
@@ -52,6 +79,8 @@ int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_te
       // seen in one pass is washed out by the next.
       const grid::CellState seen = short_term.state(sx, sy);
       const grid::CellState held = room.state(jx, jy);
+      const int cell = jy * w + jx;
+      if (memory != nullptr && seen == held) memory->agree(cell);
       if (seen == grid::CellState::kOccupied) {
         if (held == grid::CellState::kOccupied || occupied_near(room, jx, jy)) continue;
       } else if (occupied_near(short_term, sx, sy) ||
@@ -64,6 +93,9 @@ int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_te
       if (d == 0) continue;
       // A cell never lands exactly on the prior: "unknown" means never sensed.
       if (r + d == room.prior()) d += d > 0 ? 1 : -1;
+      if (memory != nullptr && room.state_of(r + d) != held &&
+          memory->vote(cell, travelled_m, o.vote_spacing_m) < o.persist_passes)
+        continue;
       room.add(jx, jy, d);
       ++changed;
     }

@@ -5,6 +5,9 @@
 // pass and gone in the next -- washes out again.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/match/match_types.hpp"
 
@@ -17,14 +20,46 @@ struct MapAdaptationOptions {
   int max_step = 60;
   // Short-term cells nearer the prior than this carry too little evidence to adapt on.
   int min_evidence = 50;
+  // Only a registration that confirms the pose adapts the map: a plain (not widened, not at
+  // its bounds) match whose correction is at most this large. A larger correction says the
+  // pose was off while the short-term grid was built, so the grid is smeared, and fusing it
+  // would pull the map after the error.
+  double max_correction_m = 0.05;
+  double max_correction_rad = 0.0087266;  // 0.5 deg
+  // A pass that would change what the map says of a cell (free, occupied or unknown) is a
+  // vote; the change is applied only from the persist_passes-th vote on, counting passes
+  // whose short-term grids started at least vote_spacing_m of travel apart (the staggered
+  // grids overlap, and a person standing still is in all of them). A pass that agrees with
+  // the map clears the cell's votes. So a person has to stand in the same spot for several
+  // metres of the robot's travel to enter the map, and a moved table enters after a few.
+  int persist_passes = 3;
+  double vote_spacing_m = 2.0;
+};
+
+// Per-cell votes of one room grid (fixed size; cleared when another room becomes active).
+class AdaptationMemory {
+ public:
+  explicit AdaptationMemory(int cells);
+  void clear();
+  // Records a vote for cell i by a pass at travelled_m (one per spacing); returns the votes.
+  int vote(int i, double travelled_m, double spacing_m);
+  void agree(int i) { votes_[static_cast<std::size_t>(i)] = 0; }
+  int votes(int i) const { return votes_[static_cast<std::size_t>(i)]; }
+  int cells() const { return static_cast<int>(votes_.size()); }
+
+ private:
+  std::vector<std::uint8_t> votes_;
+  std::vector<float> last_vote_m_;
 };
 
 const char* validate(const MapAdaptationOptions& options);
 
 // Fuses `short_term` into `room` under t (the registration's transform: short-term frame into
-// room cells, rad), through the same cell mapping as matching. Returns the cells changed.
-// Performs no allocation.
+// room cells, rad), through the same cell mapping as matching. With `memory` (sized for room),
+// changes of a cell's state wait for persist_passes votes; travelled_m is the pass's distance
+// stamp (when its short-term grid started). Returns the cells changed. Performs no allocation.
 int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_term,
-                    const match::CellTransform& t, const MapAdaptationOptions& options);
+                    const match::CellTransform& t, const MapAdaptationOptions& options,
+                    AdaptationMemory* memory = nullptr, double travelled_m = 0.0);
 
 }  // namespace magellan::controller::localization

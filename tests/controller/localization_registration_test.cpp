@@ -280,3 +280,46 @@ TEST_CASE("map adaptation lets a lasting change in and washes a passing one out"
   // Cells the short-term grid never sensed stay as they are.
   CHECK(room.state(10, 10) == CellState::kUnknown);
 }
+
+TEST_CASE("map adaptation changes a cell's state only after passes metres apart agree",
+          "[unit]") {
+  using controller::localization::adapt_room_grid;
+  using controller::localization::AdaptationMemory;
+  using controller::localization::MapAdaptationOptions;
+  MapAdaptationOptions o;  // 3 votes, 2 m apart
+  EvidenceGrid room, seen_person, seen_free;
+  AdaptationMemory memory(room.width() * room.height());
+  const controller::match::CellTransform identity{};
+  room.set_log_odds(40, 40, -30);  // weakly free: one pass would otherwise make it occupied
+  seen_person.set_log_odds(40, 40, 350);
+  seen_free.set_log_odds(40, 40, -200);
+  // A person standing there through overlapping short-term grids (started 0.8 m apart):
+  // one vote per 2 m of travel, so three grids are not three votes.
+  for (const double at : {10.0, 10.8, 11.6}) adapt_room_grid(room, seen_person, identity, o, &memory, at);
+  CHECK(room.state(40, 40) == CellState::kFree);
+  CHECK(memory.votes(40 * room.width() + 40) == 1);
+  // A pass without the person agrees with the map and clears the vote.
+  adapt_room_grid(room, seen_free, identity, o, &memory, 13.0);
+  CHECK(memory.votes(40 * room.width() + 40) == 0);
+  CHECK(room.state(40, 40) == CellState::kFree);
+  // Something that stays, seen in passes 2 m apart: the cell moves towards the prior freely
+  // (at 20 m), but each pass that would carry it across is a vote (22, 24 m), and the third
+  // vote (26 m) changes its state.
+  const int cell = 40 * room.width() + 40;
+  adapt_room_grid(room, seen_person, identity, o, &memory, 20.0);
+  CHECK(memory.votes(cell) == 0);
+  adapt_room_grid(room, seen_person, identity, o, &memory, 22.0);
+  adapt_room_grid(room, seen_person, identity, o, &memory, 24.0);
+  CHECK(room.state(40, 40) == CellState::kFree);
+  CHECK(memory.votes(cell) == 2);
+  adapt_room_grid(room, seen_person, identity, o, &memory, 26.0);
+  CHECK(room.state(40, 40) == CellState::kOccupied);
+  // Cells never sensed before need the votes too before they become known.
+  EvidenceGrid seen_new;
+  seen_new.set_log_odds(90, 90, -200);
+  adapt_room_grid(room, seen_new, identity, o, &memory, 30.0);
+  CHECK(room.state(90, 90) == CellState::kUnknown);
+  adapt_room_grid(room, seen_new, identity, o, &memory, 32.0);
+  adapt_room_grid(room, seen_new, identity, o, &memory, 34.0);
+  CHECK(room.state(90, 90) == CellState::kFree);
+}
