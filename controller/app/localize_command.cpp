@@ -138,7 +138,7 @@ struct RegistrationRow {
 struct RunResult {
   std::vector<Sample> samples;
   std::uint64_t accepted = 0, rejected = 0, goals_failed = 0;
-  std::uint64_t recoveries = 0, recovered = 0, adapted_cells = 0;
+  std::uint64_t recoveries = 0, recovered = 0, adapted_cells = 0, adapted_state_changes = 0;
   double translation_scale = 1.0;  // learned by continuous localization
   bool loaded = false;  // the map came from --db
   std::vector<std::string> rooms;  // the controller's room names, by index
@@ -271,6 +271,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   res.translation_scale = ctl.snapshot().translation_scale;
   res.recovered = ls.recovered;
   res.adapted_cells = ls.adapted_cells;
+  res.adapted_state_changes = ls.adapted_state_changes;
   // What the map learned outlives the run: the adapted room grids go back to the database.
   if (localize && options.localization.adapt_map && res.loaded)
     save_room_grids(a.db, world, a.seed, "localize --adapt on", ctl);
@@ -287,6 +288,7 @@ toml::table run_json(const RunResult& r, const Summary& te, const Summary& he) {
                      {"recovery_searches", static_cast<std::int64_t>(r.recoveries)},
                      {"recovery_searches_accepted", static_cast<std::int64_t>(r.recovered)},
                      {"adapted_cells", static_cast<std::int64_t>(r.adapted_cells)},
+                     {"adapted_state_changes", static_cast<std::int64_t>(r.adapted_state_changes)},
                      {"translation_scale", r.translation_scale},
                      {"correction_mean_m", r.correction_mean_m},
                      {"distance_m", r.distance_m},
@@ -336,7 +338,10 @@ void run_localize(const LocalizeArgs& a) {
          std::to_string(cl.recoveries) + " (" + std::to_string(cl.recovered) + ")", "-"});
   t.row({"mean correction, in", fixed(cl.correction_mean_m * kInchesPerMetre, 2), "-"});
   t.row({"translation scale learned", fixed(cl.translation_scale, 4), "-"});
-  if (a.adapt == "on") t.row({"room grid cells adapted", std::to_string(cl.adapted_cells), "-"});
+  if (a.adapt == "on") {
+    t.row({"room grid cell updates by adaptation", std::to_string(cl.adapted_cells), "-"});
+    t.row({"... that changed a cell's state", std::to_string(cl.adapted_state_changes), "-"});
+  }
   both("distance driven, m", cl.distance_m, dr.distance_m, 1);
   t.row({"goals failed (retried)", std::to_string(cl.goals_failed), std::to_string(dr.goals_failed)});
   std::cout << t.render();

@@ -133,9 +133,11 @@ bool Localizer::step(grid::EvidenceGrid& room, std::int64_t work_budget) {
                               ad.max_correction_rad;
     if (options_.adapt_map && confirms) {
       if (memory_room_ != &room) memory_.clear(), memory_room_ = &room;  // another room
+      int flips = 0;
       stats_.adapted_cells += static_cast<std::uint64_t>(
           adapt_room_grid(room, s.grid, match::from_pose(r.found, room.resolution()),
-                          options_.adaptation, &memory_, s.start_distance));
+                          options_.adaptation, &memory_, s.start_distance, &flips));
+      stats_.adapted_state_changes += static_cast<std::uint64_t>(flips);
     }
   } else {
     ++stats_.rejected;

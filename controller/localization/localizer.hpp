@@ -78,6 +78,7 @@ struct LocalizerStats {
   std::uint64_t rejected = 0;  // featureless, weak, ambiguous or failed
   std::uint64_t dropped = 0;   // grids discarded unregistered by a reset
   std::uint64_t adapted_cells = 0;
+  std::uint64_t adapted_state_changes = 0;  // of those, cells whose state changed
   std::uint64_t recoveries = 0;     // registrations searched within the recovery bounds
   std::uint64_t recovered = 0;      // ... and accepted
   double correction_sum_m = 0.0;    // sum of accepted corrections' translations at the robot

@@ -57,7 +57,8 @@ int AdaptationMemory::vote(int i, double travelled_m, double spacing_m) {
 
 int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_term,
                     const match::CellTransform& t, const MapAdaptationOptions& o,
-                    AdaptationMemory* memory, double travelled_m) {
+                    AdaptationMemory* memory, double travelled_m, int* state_changes) {
+  int flips = 0;
   if (memory != nullptr && memory->cells() != room.width() * room.height()) memory = nullptr;
   const match::Rotation rot(t.theta);
   const int w = room.width(), h = room.height();
@@ -79,6 +80,7 @@ int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_te
       // seen in one pass is washed out by the next.
       const grid::CellState seen = short_term.state(sx, sy);
       const grid::CellState held = room.state(jx, jy);
+      if (held == grid::CellState::kUnknown && !o.extend_into_unknown) continue;
       const int cell = jy * w + jx;
       if (memory != nullptr && seen == held) memory->agree(cell);
       if (seen == grid::CellState::kOccupied) {
@@ -97,9 +99,11 @@ int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_te
           memory->vote(cell, travelled_m, o.vote_spacing_m) < o.persist_passes)
         continue;
       room.add(jx, jy, d);
+      flips += room.state(jx, jy) != held;
       ++changed;
     }
   }
+  if (state_changes != nullptr) *state_changes = flips;
   return changed;
 }
 

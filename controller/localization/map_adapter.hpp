@@ -34,6 +34,9 @@ struct MapAdaptationOptions {
   // metres of the robot's travel to enter the map, and a moved table enters after a few.
   int persist_passes = 3;
   double vote_spacing_m = 2.0;
+  // Whether cells the taught map never sensed may become known. Off: adaptation corrects what
+  // the map says and never extends it, so on an unchanged layout it has next to nothing to do.
+  bool extend_into_unknown = false;
 };
 
 // Per-cell votes of one room grid (fixed size; cleared when another room becomes active).
@@ -57,9 +60,11 @@ const char* validate(const MapAdaptationOptions& options);
 // Fuses `short_term` into `room` under t (the registration's transform: short-term frame into
 // room cells, rad), through the same cell mapping as matching. With `memory` (sized for room),
 // changes of a cell's state wait for persist_passes votes; travelled_m is the pass's distance
-// stamp (when its short-term grid started). Returns the cells changed. Performs no allocation.
+// stamp (when its short-term grid started). Returns the cells changed; *state_changes, when
+// given, gets those whose state (free, occupied, unknown) changed. Performs no allocation.
 int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_term,
                     const match::CellTransform& t, const MapAdaptationOptions& options,
-                    AdaptationMemory* memory = nullptr, double travelled_m = 0.0);
+                    AdaptationMemory* memory = nullptr, double travelled_m = 0.0,
+                    int* state_changes = nullptr);
 
 }  // namespace magellan::controller::localization

@@ -314,12 +314,16 @@ TEST_CASE("map adaptation changes a cell's state only after passes metres apart 
   CHECK(memory.votes(cell) == 2);
   adapt_room_grid(room, seen_person, identity, o, &memory, 26.0);
   CHECK(room.state(40, 40) == CellState::kOccupied);
-  // Cells never sensed before need the votes too before they become known.
+  // Cells the taught map never sensed stay unknown by default; when the map may extend, they
+  // need the votes too before they become known.
   EvidenceGrid seen_new;
   seen_new.set_log_odds(90, 90, -200);
-  adapt_room_grid(room, seen_new, identity, o, &memory, 30.0);
+  for (const double at : {30.0, 32.0, 34.0}) adapt_room_grid(room, seen_new, identity, o, &memory, at);
   CHECK(room.state(90, 90) == CellState::kUnknown);
-  adapt_room_grid(room, seen_new, identity, o, &memory, 32.0);
-  adapt_room_grid(room, seen_new, identity, o, &memory, 34.0);
+  o.extend_into_unknown = true;
+  adapt_room_grid(room, seen_new, identity, o, &memory, 40.0);
+  adapt_room_grid(room, seen_new, identity, o, &memory, 42.0);
+  CHECK(room.state(90, 90) == CellState::kUnknown);
+  adapt_room_grid(room, seen_new, identity, o, &memory, 44.0);
   CHECK(room.state(90, 90) == CellState::kFree);
 }
