@@ -160,8 +160,10 @@ SearchStatus MultiGridSearch::step(std::int64_t budget) {
         next_ = 0;
         // Highest probe first: the two best grids are likely scanned first, and their exact
         // scores prune the others soonest.
-        std::stable_sort(order_.begin(), order_.end(),
-                         [&](int a, int b) { return probes_[a] > probes_[b]; });
+        // (std::sort with the index as tie-break: stable_sort may allocate a buffer.)
+        std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+          return probes_[a] != probes_[b] ? probes_[a] > probes_[b] : a < b;
+        });
       }
       start_next();
       continue;

@@ -101,8 +101,9 @@ void Recognizer::finish() {
   for (int i = 0; i < static_cast<int>(stored_.size()); ++i)
     ranking_.push_back(PlaceScore{i, search_.lattice_score(i)});
   // Best first; ties keep teaching order.
-  std::stable_sort(ranking_.begin(), ranking_.end(),
-                   [](const PlaceScore& a, const PlaceScore& b) { return a.score > b.score; });
+  std::sort(ranking_.begin(), ranking_.end(), [](const PlaceScore& a, const PlaceScore& b) {
+    return a.score != b.score ? a.score > b.score : a.place < b.place;  // no stable_sort buffer
+  });
 
   const match::MatchResult& best = search_.best();
   const core::Place& p = map_->place(search_.best_index());

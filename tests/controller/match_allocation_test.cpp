@@ -29,10 +29,12 @@ TEST_CASE("fusing, matching and searching allocate nothing after construction", 
   RotatedGridSet set({360}, 128, 128);
   PooledGrid pooled({GlobalSearch::required_block(5)}, 128, 128);
   PooledGrid pooled2({GlobalSearch::required_block(5)}, 128, 128);
+  PooledGrid pooled3({GlobalSearch::required_block(5)}, 128, 128);
   controller::match::HillClimb climb({});
   GlobalSearch search({}, 360);
   controller::match::MultiGridSearch multi({}, 360);
-  const PooledGrid* grids[] = {&pooled, &pooled2};
+  // Three grids: the probes and their ordering run too.
+  const PooledGrid* grids[] = {&pooled, &pooled2, &pooled3};
 
   std::uint64_t allocations = 0;
   int checksum = 0;
@@ -47,6 +49,7 @@ TEST_CASE("fusing, matching and searching allocate nothing after construction", 
     set.prepare(rec);
     pooled.prepare(stored);
     pooled2.prepare(rec);
+    pooled3.prepare(copy);
     checksum +=
         controller::match::reference_score(rec, stored, {1.5, -0.5, 0.3}, Metric::kKnownOnly);
     checksum += controller::match::fast_score(set, 17, pooled, 0, 2, -3, Metric::kThreeState);
