@@ -64,10 +64,13 @@ struct RegistrationOptions {
   // most rooms; this is what tells a wrong room's grid apart.
   double min_occupied_fraction = 0.45;
   // When the best transform lies on the search bound and a transform beyond it scores higher,
-  // the pose error is larger than the bounds: accept the bounded offset as a partial
-  // correction towards the better match (the next grids finish the job) instead of rejecting
-  // it as ambiguous, so an error that once exceeds the bounds does not stay forever.
-  bool accept_at_bound = true;
+  // accept the bounded offset as a partial correction towards the better match instead of
+  // rejecting it as ambiguous. Off by default: in a corridor the score keeps rising along the
+  // corridor beyond the bound with the pose a couple of inches off, and the partial
+  // corrections pushed it off by 7 in at a time (Stanford hallway, measured: five-seed mean
+  // 2.54 in with it, 2.18 in without); the widened recovery search after rejections in a row
+  // (LocalizerOptions::recovery_after) is what brings a large error back.
+  bool accept_at_bound = false;
 };
 
 const char* validate(const RegistrationOptions& options);
