@@ -100,6 +100,39 @@ TEST_CASE("recognition gives identical results at 1 or 7 or unlimited work per s
   CHECK(a.place == 2);
 }
 
+TEST_CASE("a heading prior searches only its window and agrees with the search over 360 deg",
+          "[integration]") {
+  auto sim = make_sim("stanford", 5);
+  Controller ctl(sim.config(), ControllerOptions{});
+  app::Host host(sim, ctl);
+  app::teach_world(sim, ctl, host, nullptr);
+  const controller::recognition::RecognizerOptions options = ControllerOptions{}.recognition;
+  for (const int place : {0, 3, 6}) {
+    const sim::Place& p = sim.world().places[static_cast<std::size_t>(place)];
+    // 4 deg off the place's heading, as the paper's robot could be.
+    recognize_at(sim, ctl, host, p.pose * hal::Pose2{0.2, -0.15, hal::deg_to_rad(4.0)});
+    controller::recognition::Recognizer global(options, 32, 128, 128), prior(options, 32, 128, 128);
+    global.start(ctl.recognition_grid(), ctl.map(), std::nullopt);
+    prior.start(ctl.recognition_grid(), ctl.map(), 0.0);
+    while (global.step(1 << 20) != controller::match::SearchStatus::kDone) {
+    }
+    while (prior.step(1 << 20) != controller::match::SearchStatus::kDone) {
+    }
+    const auto& g = global.result();
+    const auto& w = prior.result();
+    INFO("place " << p.name);
+    CHECK(w.status == controller::recognition::RecognitionStatus::kRecognized);
+    CHECK(w.place == place);
+    CHECK(w.place == g.place);
+    // The same answer, the window holding the true heading, for a fraction of the work
+    // (13 rotated copies instead of 360 among it).
+    CHECK(w.pose_in_room == g.pose_in_room);
+    CHECK(w.score == g.score);
+    CHECK(std::abs(hal::wrap_angle(w.pose_in_place.theta)) <= options.prior_window_rad + 1e-9);
+    CHECK(w.evaluations * 2 < g.evaluations);
+  }
+}
+
 TEST_CASE("a map loaded from the database recognizes exactly as the map taught in memory", "[integration]") {
   const std::string db = temp_db("reload");
   std::filesystem::remove(db);
