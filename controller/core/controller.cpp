@@ -155,9 +155,8 @@ void Controller::start_sweep(SweepPurpose purpose, int target, const Command& c)
   if (purpose != SweepPurpose::kRoomViewpoint) scratch_grid_.clear();
   localizer_.reset();  // the robot stops; a viewpoint sweep also changes a room grid
   // The base stays put for the sweep: its centre in the target grid's frame.
-  sonar_gate_.begin(purpose == SweepPurpose::kRoomViewpoint
-                        ? odometry_.state().pose.translation()
-                        : sweep_frame_.inverse().apply(odometry_.state().pose.translation()));
+  const grid::TurretPose at = sweep_pose(odometry_.state());
+  sonar_gate_.begin({at.x_m, at.y_m});
   sweep_.start(odometry_.state());
   snap_.activity = Activity::kSweeping;
   snap_.sweep_sets_taken = 0;
@@ -165,24 +164,24 @@ void Controller::start_sweep(SweepPurpose purpose, int target, const Command& c)
   snap_.sweep_sonar_dropped = 0;
 }
 
+grid::TurretPose Controller::sweep_pose(const OdometryState& o) const {
+  // Room grids are centred on the room frame, which is the pose estimate's frame; place and
+  // recognition grids on the pose where the sweep started.
+  if (sweep_purpose_ == SweepPurpose::kRoomViewpoint) return {o.pose.x, o.pose.y, o.turret_rad};
+  const hal::Vec2 p = sweep_frame_.inverse().apply(o.pose.translation());
+  return {p.x, p.y, hal::wrap_angle(o.turret_rad - sweep_frame_.theta)};
+}
+
 void Controller::step_sweep(const hal::SensorFrame& frame, Velocities* v) {
   const OdometryState& o = odometry_.state();
   const SweepAction a = sweep_.step(o, v);
   snap_.sweep_sets_taken = sweep_.sets_taken();
   snap_.sweep_ticks = sweep_.ticks();
-  // Room grids are centred on the room frame, which is the pose estimate's frame.
   grid::EvidenceGrid* target = sweep_purpose_ == SweepPurpose::kRoomViewpoint
                                    ? &map_.room(sweep_target_).grid
                                    : &scratch_grid_;
   grid::SonarGate* gate = opt_.sonar_gate.enabled ? &sonar_gate_ : nullptr;
   if (a == SweepAction::kFuseSonar || a == SweepAction::kFuseLaser) {
-    grid::TurretPose tp;
-    if (sweep_purpose_ == SweepPurpose::kRoomViewpoint) {
-      tp = {o.pose.x, o.pose.y, o.turret_rad};
-    } else {
-      const hal::Vec2 p = sweep_frame_.inverse().apply(o.pose.translation());
-      tp = {p.x, p.y, hal::wrap_angle(o.turret_rad - sweep_frame_.theta)};
-    }
     // Paper 3.1: sonar (with IR) sets and laser sets are taken at their own turret steps.
     hal::SensorFrame f = frame;
     if (a == SweepAction::kFuseSonar) {
@@ -191,7 +190,7 @@ void Controller::step_sweep(const hal::SensorFrame& frame, Velocities* v) {
       f.sonar_fresh = 0;
       f.ir_fresh = 0;
     }
-    fuser_.fuse(*target, tp, f, gate);
+    fuser_.fuse(*target, sweep_pose(o), f, gate);
   } else if (a == SweepAction::kDone) {
     if (gate != nullptr) {
       const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar());

@@ -90,6 +90,8 @@ class Controller {
   void handle(const Command& c, hal::CommandFrame& out);
   void start_sweep(SweepPurpose purpose, int target, const Command& c);
   void step_sweep(const hal::SensorFrame& frame, Velocities* v);
+  // The robot in the frame of the grid the current sweep fuses into.
+  grid::TurretPose sweep_pose(const OdometryState& o) const;
   void finish_sweep();
   void step_recognition();
   // Redefines the encoders to `pose` (its heading on the encoders' resolution); returns the

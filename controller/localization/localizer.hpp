@@ -63,9 +63,9 @@ struct LocalizerOptions {
   double scale_gain = 0.05;
   double max_scale_error = 0.1;  // the scale stays within 1 -+ this
   // Fuse accepted short-term grids into the room grid (`magellan localize --adapt on`). Off
-  // by default: over 1000 m, seeds 1-3, it lowered the maximum error in eight runs of nine
-  // (unchanged and rearranged layouts) but raised the mean on unchanged layouts in four runs
-  // of six, by up to 0.4 in (README, "Continuous localization").
+  // by default: over 1000 m on the unchanged Stanford layout, seed 1, it raised the mean error
+  // from 1.9 to 2.4 in and the maximum from 7.1 to 27.3 in (README, "Continuous
+  // localization", for the other seeds and the rearranged layout).
   bool adapt_map = false;
   MapAdaptationOptions adaptation;
 };

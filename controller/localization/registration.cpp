@@ -53,7 +53,6 @@ void Registration::start(const grid::EvidenceGrid& short_term, const grid::Evide
   result_ = RegistrationResult{};
   result_.origin = origin;
   result_.recovery = recovery;
-  recovery_ = recovery;
   short_term_ = &short_term;
   room_ = &room;
   status_ = match::SearchStatus::kDone;

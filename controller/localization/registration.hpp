@@ -135,15 +135,15 @@ class Registration {
   void centre_step();
   match::CellTransform along(int axis, double steps) const;
 
-  match::HillClimb& climb() { return recovery_ ? wide_ : climb_; }
+  // The search of this registration: the recovery bounds when result_.recovery.
+  match::HillClimb& climb() { return result_.recovery ? wide_ : climb_; }
   const match::HillClimbOptions& climb_options() const {
-    return recovery_ ? options_.recovery_climb : options_.climb;
+    return result_.recovery ? options_.recovery_climb : options_.climb;
   }
 
   RegistrationOptions options_;
   match::HillClimb climb_;
   match::HillClimb wide_;
-  bool recovery_ = false;
   // Centring on the plateau of the best score (see RegistrationOptions::centre_steps).
   bool centring_ = false;
   match::CellTransform centre_, best_t_;

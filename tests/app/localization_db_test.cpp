@@ -1,12 +1,10 @@
 #include <catch2/catch.hpp>
 
-#include <filesystem>
-#include <unistd.h>
-
 #include "controller/app/map_db.hpp"
 #include "controller/app/teaching.hpp"
 #include "storage/database.hpp"
 #include "storage/run_store.hpp"
+#include "tests/storage/storage_test_util.hpp"
 
 using namespace magellan;
 using controller::core::Command;
@@ -18,9 +16,8 @@ using controller::core::EventType;
 
 TEST_CASE("room grids adapted while driving are written back to the database and load again",
           "[integration]") {
-  const std::string db = (std::filesystem::temp_directory_path() /
-                          ("magellan_test_adapt_" + std::to_string(getpid()) + ".db")).string();
-  std::filesystem::remove(db);
+  const storage::test::TempDir dir;  // removed, database and all, however the test ends
+  const std::string db = dir.file("adapt.db");
   sim::Simulator sim(sim::load_world("ncarai"), hal::default_robot_config(), sim::default_sim_config(), 4);
   {
     Controller teacher(sim.config(), ControllerOptions{});
@@ -80,5 +77,4 @@ TEST_CASE("room grids adapted while driving are written back to the database and
   const auto runs = storage::RunStore(d).read_runs();
   REQUIRE(runs.size() == 2);
   CHECK(runs.back().options == "localize --adapt on");
-  std::filesystem::remove(db);
 }
