@@ -26,6 +26,40 @@ double GoToPose::turret_follow(const OdometryState& odo) const {
   return limit(opt_.turret_gain * err, base_.max_turret_radps);
 }
 
+namespace {
+
+constexpr double kBackAligned = 0.2;  // rad: steering error within which backing starts
+
+// Bearing of bumper arc k's centre relative to the steering direction (arcs count
+// counter-clockwise from the one centred on it).
+double arc_bearing(int k, int segments) { return hal::wrap_angle(2.0 * hal::kPi * k / segments); }
+
+// Whether a pressed arc is centred within 90 degrees of `bearing` (relative to the steering),
+// the side arcs included: an arc spans bearings on both sides of its centre, and a body
+// touching there stalls the wheels that drive along it (a person standing beside the robot
+// waits as long as the robot does).
+bool contact_towards(std::uint32_t bumpers, int segments, double bearing) {
+  for (int k = 0; k < segments && k < 32; ++k)
+    if ((bumpers & (1u << k)) != 0 &&
+        std::abs(hal::wrap_angle(arc_bearing(k, segments) - bearing)) <= 0.5 * hal::kPi + 1e-9)
+      return true;
+  return false;
+}
+
+// The way out of the pressed arcs, relative to the steering: opposite their mean direction
+// (straight back when they cancel out).
+double escape_bearing(std::uint32_t bumpers, int segments) {
+  double x = 0.0, y = 0.0;
+  for (int k = 0; k < segments && k < 32; ++k)
+    if ((bumpers & (1u << k)) != 0) {
+      x += std::cos(arc_bearing(k, segments));
+      y += std::sin(arc_bearing(k, segments));
+    }
+  return std::hypot(x, y) < 1e-6 ? hal::kPi : std::atan2(-y, -x);
+}
+
+}  // namespace
+
 Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, MotionOutcome* outcome) {
   *outcome = MotionOutcome::kNone;
   Velocities v;
@@ -38,7 +72,10 @@ Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, Motio
     return v;
   }
 
-  if (bumpers != 0 && mode_ != MotionMode::kBackingOff) {
+  // Only a contact ahead or beside is a bump: the base drives along its steering direction, so
+  // touching something behind (a wall the robot turned away from) does not stop it, and
+  // backing off from that contact would push it into what it touches, over and over.
+  if (mode_ != MotionMode::kBackingOff && contact_towards(bumpers, base_.bumper_segments, 0.0)) {
     ++bumps_;
     if (bumps_ > opt_.max_bumps_per_goal) {
       mode_ = MotionMode::kIdle;
@@ -46,6 +83,9 @@ Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, Motio
       return v;
     }
     mode_ = MotionMode::kBackingOff;
+    // Away from every pressed arc: wedged between a table's end ahead and a wall beside and
+    // behind, straight back pushes into the wall and the wheels stall.
+    escape_rad_ = hal::wrap_angle(odo.pose.theta + escape_bearing(bumpers, base_.bumper_segments));
     backoff_from_ = odo.pose.translation();
     backoff_started_us_ = odo.timestamp_us;
     *outcome = MotionOutcome::kBumped;
@@ -54,10 +94,15 @@ Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, Motio
   if (mode_ == MotionMode::kBackingOff) {
     const double backed = (odo.pose.translation() - backoff_from_).norm();
     const double backing_s = static_cast<double>(odo.timestamp_us - backoff_started_us_) * 1e-6;
-    if (backed >= opt_.backoff_distance_m || backing_s > opt_.backoff_timeout_s) {
+    const double towards = hal::wrap_angle(escape_rad_ - odo.pose.theta);
+    if (backed >= opt_.backoff_distance_m || backing_s > opt_.backoff_timeout_s ||
+        contact_towards(bumpers, base_.bumper_segments, towards)) {  // backed into something
       mode_ = MotionMode::kDriving;
     } else {
-      v.translation_mps = -opt_.backoff_speed_mps;
+      // Backing along the escape: the wheels point the opposite way, turned in place first.
+      const double err = hal::wrap_angle(towards - hal::kPi);
+      v.steering_radps = limit(opt_.steering_gain * err, base_.max_steering_radps);
+      if (std::abs(err) < kBackAligned) v.translation_mps = -opt_.backoff_speed_mps;
       v.turret_radps = turret_follow(odo);
       return v;
     }

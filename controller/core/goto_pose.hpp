@@ -65,6 +65,7 @@ class GoToPose {
   std::uint64_t started_us_ = 0;
   int bumps_ = 0;
   hal::Vec2 backoff_from_;
+  double escape_rad_ = 0.0;  // direction of travel while backing off (odometry frame)
   std::uint64_t backoff_started_us_ = 0;
 };
 

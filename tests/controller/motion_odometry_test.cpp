@@ -40,6 +40,41 @@ TEST_CASE("a robot hemmed in front and behind gives its goal up instead of waiti
   CHECK(g.mode() == MotionMode::kIdle);
 }
 
+TEST_CASE("a contact behind the robot is no bump, and it ends a backing off", "[unit]") {
+  // A robot that turned in place beside a wall touches it behind: it drives away from it.
+  // Backing off into it again and again (the contact stays pressed until the robot moves)
+  // would keep it there.
+  const MotionOptions o;
+  const hal::BaseConfig base = hal::default_robot_config().base;
+  REQUIRE(base.bumper_segments >= 4);
+  const std::uint32_t behind = 1u << (base.bumper_segments / 2);
+  const std::uint32_t ahead = 1u;
+  GoToPose g(o, base);
+  g.start({3.0, 0.0, 0.0}, false, 0);
+  OdometryState odo;
+  odo.timestamp_us = 100000;
+  MotionOutcome outcome = MotionOutcome::kNone;
+  controller::core::Velocities v = g.step(odo, behind, &outcome);
+  CHECK(outcome == MotionOutcome::kNone);
+  CHECK(g.mode() == MotionMode::kDriving);
+  CHECK(v.translation_mps > 0.0);
+  // A contact ahead is a bump: the robot backs off ...
+  odo.timestamp_us = 200000;
+  v = g.step(odo, ahead, &outcome);
+  CHECK(outcome == MotionOutcome::kBumped);
+  CHECK(g.mode() == MotionMode::kBackingOff);
+  CHECK(v.translation_mps < 0.0);
+  odo.timestamp_us = 300000;
+  g.step(odo, 0u, &outcome);
+  CHECK(g.mode() == MotionMode::kBackingOff);
+  // ... until it backs into something, and then drives on at once.
+  odo.timestamp_us = 400000;
+  v = g.step(odo, behind, &outcome);
+  CHECK(g.mode() == MotionMode::kDriving);
+  CHECK(v.translation_mps > 0.0);
+  CHECK(g.bumps() == 1);
+}
+
 TEST_CASE("odometry scales the encoders' displacement and a definition brings them together",
           "[unit]") {
   using controller::core::Odometry;
