@@ -131,6 +131,7 @@ struct RegistrationRow {
   bool recovery;
   int score, margin;
   double agreement, occupied_fraction;
+  int deficit_x, deficit_y;  // the profile's lead over slides along the room's x and y
   double correction_m;  // applied at the robot (0 when rejected)
   double error_m;       // the pose error against the truth just before
 };
@@ -138,7 +139,7 @@ struct RegistrationRow {
 struct RunResult {
   std::vector<Sample> samples;
   std::uint64_t accepted = 0, rejected = 0, goals_failed = 0;
-  std::uint64_t recoveries = 0, recovered = 0, adapted_cells = 0, adapted_state_changes = 0;
+  std::uint64_t recoveries = 0, recovered = 0, partial = 0, adapted_cells = 0, adapted_state_changes = 0;
   double translation_scale = 1.0;  // learned by continuous localization
   bool loaded = false;  // the map came from --db
   std::vector<std::string> rooms;  // the controller's room names, by index
@@ -243,9 +244,10 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
           ++(ok ? res.accepted : res.rejected);
           if (ok) correction_sum += e.value;
           const controller::localization::RegistrationResult& r = ctl.localizer().last();
+          res.partial += r.status == controller::localization::RegistrationStatus::kPartial;
           res.registrations.push_back({simulator.stats().distance_m, controller::localization::to_string(r.status),
                                        r.recovery, r.score, r.margin, r.agreement, r.occupied_fraction,
-                                       ok ? e.value : 0.0, s_err});
+                                       r.deficit_x, r.deficit_y, ok ? e.value : 0.0, s_err});
           break;
         }
         default: break;
@@ -287,6 +289,7 @@ toml::table run_json(const RunResult& r, const Summary& te, const Summary& he) {
                      {"registrations_rejected", static_cast<std::int64_t>(r.rejected)},
                      {"recovery_searches", static_cast<std::int64_t>(r.recoveries)},
                      {"recovery_searches_accepted", static_cast<std::int64_t>(r.recovered)},
+                     {"registrations_partial", static_cast<std::int64_t>(r.partial)},
                      {"adapted_cells", static_cast<std::int64_t>(r.adapted_cells)},
                      {"adapted_state_changes", static_cast<std::int64_t>(r.adapted_state_changes)},
                      {"translation_scale", r.translation_scale},
@@ -334,6 +337,7 @@ void run_localize(const LocalizeArgs& a) {
   t.row({"registrations accepted / rejected",
          std::to_string(cl.accepted) + " / " + std::to_string(cl.rejected),
          std::to_string(dr.accepted) + " / " + std::to_string(dr.rejected)});
+  t.row({"... of the accepted, partial (one axis)", std::to_string(cl.partial), "-"});
   t.row({"recovery searches (accepted)",
          std::to_string(cl.recoveries) + " (" + std::to_string(cl.recovered) + ")", "-"});
   t.row({"mean correction, in", fixed(cl.correction_mean_m * kInchesPerMetre, 2), "-"});
@@ -371,12 +375,13 @@ void run_localize(const LocalizeArgs& a) {
   if (!a.registrations.empty()) {
     std::ofstream f(a.registrations);
     if (!f) throw std::runtime_error("cannot write " + a.registrations);
-    f << "distance_m,status,recovery,score,margin,agreement,occupied_fraction,correction_in,"
-         "error_before_in\n";
+    f << "distance_m,status,recovery,score,margin,agreement,occupied_fraction,deficit_x,deficit_y,"
+         "correction_in,error_before_in\n";
     for (const RegistrationRow& r : cl.registrations)
       f << r.distance_m << ',' << r.status << ',' << (r.recovery ? 1 : 0) << ',' << r.score << ','
-        << r.margin << ',' << r.agreement << ',' << r.occupied_fraction << ','
-        << r.correction_m * kInchesPerMetre << ',' << r.error_m * kInchesPerMetre << '\n';
+        << r.margin << ',' << r.agreement << ',' << r.occupied_fraction << ',' << r.deficit_x
+        << ',' << r.deficit_y << ',' << r.correction_m * kInchesPerMetre << ','
+        << r.error_m * kInchesPerMetre << '\n';
     std::cout << "wrote " << a.registrations << '\n';
   }
   if (!a.json.empty()) {

@@ -1,6 +1,7 @@
 // Registration of short-term grids (paper 2.4).
 #include "controller/localization/registration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -15,6 +16,9 @@ const char* validate(const RegistrationOptions& o) {
   if (const char* e = match::validate(o.recovery_climb)) return e;
   if (o.centre_steps < 0 || o.centre_steps > 64) return "registration centre_steps must be in [0, 64]";
   if (o.evaluation_cost < 1) return "registration evaluation_cost must be >= 1";
+  if (o.profile_cells < 0 || o.profile_cells > 8) return "registration profile_cells must be in [0, 8]";
+  if (!(o.flat_fraction >= 0.0 && o.flat_fraction < 1.0))
+    return "registration flat_fraction must be in [0, 1)";
   if (o.min_occupied_cells < 0 || o.min_score < 0 || o.min_occupied_agreement < 0)
     return "registration cell thresholds must be >= 0";
   if (!(o.min_agreement >= 0.0 && o.min_agreement <= 1.0))
@@ -34,6 +38,7 @@ const char* to_string(RegistrationStatus s) {
     case RegistrationStatus::kAmbiguous: return "ambiguous";
     case RegistrationStatus::kFailed: return "failed";
     case RegistrationStatus::kAtBound: return "at bound";
+    case RegistrationStatus::kPartial: return "partial";
   }
   return "?";
 }
@@ -81,8 +86,12 @@ match::SearchStatus Registration::step(std::int64_t work_budget) {
     if (climb().status() != match::SearchStatus::kDone) return status_;
     begin_centring();
   }
-  for (; centring_ && left > 0; --left) centre_step();
-  if (centring_ || left < 1) return status_;
+  for (; centring_ && left > 0; --left) {
+    centre_step();
+    if (!centring_) begin_profile();
+  }
+  for (; profiling_ && left > 0; --left) profile_step();
+  if (centring_ || profiling_ || left < 1) return status_;
   judge();
   status_ = match::SearchStatus::kDone;
   return status_;
@@ -97,6 +106,32 @@ void Registration::begin_centring() {
   dir_ = 1;
   k_ = lo_ = hi_ = 0;
   centring_ = m.valid && options_.centre_steps > 0;
+  profiling_ = false;
+  if (!centring_) begin_profile();
+}
+
+void Registration::begin_profile() {
+  const double bound = climb_options().max_offset_m / room_->resolution();
+  half_ = options_.profile_cells == 0 ? 0 : std::max(options_.profile_cells, static_cast<int>(std::ceil(bound)));
+  sample_ = 0;
+  far_x_ = far_y_ = near_x_ = near_y_ = std::numeric_limits<int>::min();
+  profiling_ = climb().result().valid && half_ > 0;
+}
+
+void Registration::profile_step() {
+  const int side = 2 * half_ + 1;
+  if (sample_ == side * side / 2) ++sample_;  // the centre is the best itself
+  const int i = sample_ % side - half_, j = sample_ / side - half_;
+  match::CellTransform t = best_t_;
+  t.x += i;
+  t.y += j;
+  const int s = match::reference_score(*short_term_, *room_, t, match::Metric::kKnownOnly);
+  ++centre_evaluations_;
+  if (std::abs(i) >= 2) far_x_ = std::max(far_x_, s);
+  if (std::abs(j) >= 2) far_y_ = std::max(far_y_, s);
+  if (i != 0) near_x_ = std::max(near_x_, s);
+  if (j != 0) near_y_ = std::max(near_y_, s);
+  if (++sample_ >= side * side) profiling_ = false;
 }
 
 match::CellTransform Registration::along(int axis, double steps) const {
@@ -179,13 +214,40 @@ void Registration::judge() {
   r.occupied_fraction =
       r.occupied_overlap > 0 ? static_cast<double>(r.occupied_agreement) / r.occupied_overlap : 0.0;
   r.agreement = r.overlap > 0 ? static_cast<double>(r.score) / r.overlap : 0.0;
+  const bool profiled = half_ > 0 && far_x_ != std::numeric_limits<int>::min();
+  if (profiled) {
+    r.deficit_x = best_score_ - far_x_;
+    r.deficit_y = best_score_ - far_y_;
+    const double flat = options_.flat_fraction * best_score_;
+    r.flat_x = r.deficit_x < flat;
+    r.flat_y = r.deficit_y < flat;
+  }
+  const double min_margin = options_.min_margin_fraction * r.score;
   if (!m.valid) {
     r.status = RegistrationStatus::kFailed;
   } else if (r.score < options_.min_score || r.agreement < options_.min_agreement ||
              r.occupied_agreement < options_.min_occupied_agreement ||
              r.occupied_fraction < options_.min_occupied_fraction) {
     r.status = RegistrationStatus::kWeak;
-  } else if (!m.has_runner_up || r.margin < options_.min_margin_fraction * r.score) {
+  } else if (r.flat_x && r.flat_y) {
+    r.status = RegistrationStatus::kAmbiguous;
+  } else if (r.flat_x || r.flat_y) {
+    // The pinned axis needs its own lead: the best one or more cells off along it.
+    const int lead = best_score_ - (r.flat_x ? near_y_ : near_x_);
+    if (!options_.partial_corrections || lead < min_margin) {
+      r.status = RegistrationStatus::kAmbiguous;
+    } else {
+      // The flat axis keeps the odometry's value.
+      match::CellTransform t = best_t_;
+      const match::CellTransform initial = match::from_pose(r.origin, room_->resolution());
+      (r.flat_x ? t.x : t.y) = r.flat_x ? initial.x : initial.y;
+      r.found = match::to_pose(t, room_->resolution());
+      r.found.theta = hal::wrap_angle(t.theta);
+      r.correction = r.found * r.origin.inverse();
+      r.margin = lead;
+      r.status = RegistrationStatus::kPartial;
+    }
+  } else if (!m.has_runner_up || r.margin < min_margin) {
     r.status = options_.accept_at_bound && r.margin < 0 && at_bound(m.transform)
                    ? RegistrationStatus::kAtBound
                    : RegistrationStatus::kAmbiguous;

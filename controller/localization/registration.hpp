@@ -71,6 +71,17 @@ struct RegistrationOptions {
   // 2.54 in with it, 2.18 in without); the widened recovery search after rejections in a row
   // (LocalizerOptions::recovery_after) is what brings a large error back.
   bool accept_at_bound = false;
+  // After centring, the score is sampled at whole-cell translations around the best (at its
+  // rotation), out to profile_cells or the search bound, whichever is larger. An axis is flat
+  // when a translation two or more cells away along it scores within flat_fraction of the
+  // best: the grids slide along that axis (a corridor) and the offset found along it is noise
+  // or an alias. In the Stanford hallway the recovery search took 1 in errors to 15 in that
+  // way, with every single-grid test passed. 0: no profile, no flat axes.
+  int profile_cells = 2;
+  double flat_fraction = 0.01;
+  // With one axis flat and the other not, correct the other axis and the heading only
+  // (kPartial) instead of rejecting the match; both flat: ambiguous.
+  bool partial_corrections = true;
 };
 
 const char* validate(const RegistrationOptions& options);
@@ -82,6 +93,7 @@ enum class RegistrationStatus : std::uint8_t {
   kAmbiguous = 3,    // margin over the runner-up below the threshold
   kFailed = 4,       // the grids could not be matched (geometry differs)
   kAtBound = 5,      // accepted: a partial correction at the search bound (see options)
+  kPartial = 6,      // accepted along the one pinned axis and in heading (see options)
 };
 
 const char* to_string(RegistrationStatus s);
@@ -101,8 +113,14 @@ struct RegistrationResult {
   double agreement = 0.0;      // score / overlap
   std::int64_t evaluations = 0;
   bool recovery = false;       // searched within the recovery bounds
+  // Best score minus the best score two or more cells away along the room grid's x (y) axis,
+  // from the profile (RegistrationOptions::profile_cells); a flat axis is one whose deficit
+  // is below flat_fraction of the score. Without a profile: deficits 0, no axis flat.
+  int deficit_x = 0, deficit_y = 0;
+  bool flat_x = false, flat_y = false;
   bool accepted() const {
-    return status == RegistrationStatus::kAccepted || status == RegistrationStatus::kAtBound;
+    return status == RegistrationStatus::kAccepted || status == RegistrationStatus::kAtBound ||
+           status == RegistrationStatus::kPartial;
   }
 };
 
@@ -133,6 +151,8 @@ class Registration {
   match::CellTransform offset(const match::CellTransform& t) const;
   void begin_centring();
   void centre_step();
+  void begin_profile();
+  void profile_step();
   match::CellTransform along(int axis, double steps) const;
 
   // The search of this registration: the recovery bounds when result_.recovery.
@@ -150,6 +170,12 @@ class Registration {
   int best_score_ = 0;
   int axis_ = 0, dir_ = 1, k_ = 0, lo_ = 0, hi_ = 0;
   std::int64_t centre_evaluations_ = 0;
+  // The profile around the best (see RegistrationOptions::profile_cells): the next sample, the
+  // square's half-width in cells, and the best score two or more cells away along x, along y,
+  // and one or more cells away along x, along y.
+  bool profiling_ = false;
+  int sample_ = 0, half_ = 0;
+  int far_x_ = 0, far_y_ = 0, near_x_ = 0, near_y_ = 0;
   const grid::EvidenceGrid* short_term_ = nullptr;
   const grid::EvidenceGrid* room_ = nullptr;
   match::SearchStatus status_ = match::SearchStatus::kIdle;

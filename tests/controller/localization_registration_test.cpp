@@ -150,6 +150,55 @@ TEST_CASE("an error beyond the paper's bounds is found within the recovery bound
   CHECK(recovered >= 3);
 }
 
+TEST_CASE("in a corridor registration corrects across it and in heading, not along it",
+          "[integration]") {
+  // Two long walls and nothing across: sliding the short-term grid along the corridor changes
+  // no score worth the name, so the offset found along it is noise. The profile finds that
+  // axis flat; the registration corrects y and the heading and keeps the odometry's x.
+  testing::Scene corridor;
+  corridor.walls.push_back({{-7.0, -1.3}, {7.0, -1.3}});
+  corridor.walls.push_back({{-7.0, 1.3}, {7.0, 1.3}});
+  EvidenceGrid room;
+  {
+    const hal::RobotConfig robot = hal::default_robot_config();
+    const SensorFuser fuser({}, robot);
+    for (const hal::Pose2& v : {hal::Pose2{-3.0, 0, 0}, hal::Pose2{0, 0.2, 1.0}, hal::Pose2{3.0, -0.2, 2.0}})
+      testing::sweep(room, fuser, hal::default_robot_config(), corridor, {}, v);
+  }
+  const hal::Pose2 origin{-1.0, 0.1, -0.1};
+  EvidenceGrid st;
+  drive(st, corridor, origin);
+  const hal::Pose2 initial{origin.x + 0.12, origin.y - 0.1, origin.theta + hal::deg_to_rad(1.5)};
+  Registration reg(RegistrationOptions{});
+  const RegistrationResult r = run(reg, st, room, initial, 1 << 30);
+  INFO(to_string(r.status) << " score " << r.score << " deficits " << r.deficit_x << " / "
+                           << r.deficit_y);
+  REQUIRE(r.status == RegistrationStatus::kPartial);
+  CHECK(r.accepted());
+  CHECK(r.flat_x);
+  CHECK(!r.flat_y);
+  CHECK(r.deficit_y > 10 * std::max(r.deficit_x, 1));
+  CHECK(r.found.x == Approx(initial.x).margin(1e-9));
+  CHECK(std::abs(r.found.y - origin.y) <= kRes);
+  CHECK(std::abs(hal::wrap_angle(r.found.theta - origin.theta)) <= hal::deg_to_rad(0.5));
+  const hal::Pose2 c = r.correction * initial;
+  CHECK(std::abs(c.y - r.found.y) < 1e-9);
+
+  // Without partial corrections the same match is ambiguous, and without the profile the
+  // climb's neighbours decide as before.
+  RegistrationOptions whole;
+  whole.partial_corrections = false;
+  Registration strict(whole);
+  CHECK(run(strict, st, room, initial, 1 << 30).status == RegistrationStatus::kAmbiguous);
+  RegistrationOptions none;
+  none.profile_cells = 0;
+  Registration plain(none);
+  const RegistrationResult p = run(plain, st, room, initial, 1 << 30);
+  CHECK(!p.flat_x);
+  CHECK(p.deficit_x == 0);
+  CHECK(p.evaluations < r.evaluations);
+}
+
 TEST_CASE("registration does not depend on how the job is sliced", "[integration]") {
   hal::Rng rng(8);
   Scenario s;
