@@ -18,6 +18,7 @@ struct TeachArgs {
   std::string db = "magellan.db";
   bool replace = false;
   std::string people = "on";
+  std::string layout;
   std::uint64_t seed = 1;
 };
 
@@ -34,10 +35,15 @@ void run_teach(const TeachArgs& a) {
   const hal::RobotConfig robot = hal::default_robot_config();
   sim::Simulator simulator(world, robot, sim::default_sim_config(), a.seed);
   simulator.set_people_enabled(a.people == "on");
+  if (!a.layout.empty()) {
+    if (!world.find_layout(a.layout)) throw std::runtime_error(world.source + ": no layout '" + a.layout + "'");
+    simulator.apply_layout(a.layout);
+  }
   controller::core::Controller ctl(robot, controller::core::ControllerOptions{});
   Host host(simulator, ctl);
   TeachingWriter writer(a.db, a.replace, world, a.seed,
-                        "teach --world " + a.world + " --people " + a.people);
+                        "teach --world " + a.world + " --people " + a.people +
+                            (a.layout.empty() ? "" : " --layout " + a.layout));
   TeachReport rep;
   {
     Progress progress("teaching " + world.name, 1000);
@@ -48,8 +54,9 @@ void run_teach(const TeachArgs& a) {
   }
   writer.finish(ctl);
   const controller::core::WorldMap& map = ctl.map();
-  std::cout << "magellan teach: world " << world.name << ", people " << a.people << ", seed " << a.seed
-            << "\n\n";
+  std::cout << "magellan teach: world " << world.name << ", layout "
+            << (a.layout.empty() ? "as built" : a.layout) << ", people " << a.people << ", seed "
+            << a.seed << "\n\n";
   Table rooms({"room", "viewpoints", "occupied / free / unknown cells"});
   for (int i = 0; i < map.room_count(); ++i)
     rooms.row({std::string(map.room(i).name.view()), std::to_string(map.room(i).viewpoints),
@@ -83,6 +90,8 @@ void add_teach_command(CLI::App& app) {
   cmd->add_flag("--replace", args->replace, "Overwrite a map already in the database");
   cmd->add_option("--people", args->people, "People walking through while teaching")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--layout", args->layout,
+                  "Furniture layout to teach the world in (e.g. rearranged; default: as built)");
   cmd->add_option("--seed", args->seed, "Seed of the simulator")->capture_default_str();
   cmd->callback([args] { run_teach(*args); });
 }

@@ -63,9 +63,10 @@ struct LocalizerOptions {
   double scale_gain = 0.05;
   double max_scale_error = 0.1;  // the scale stays within 1 -+ this
   // Fuse accepted short-term grids into the room grid (`magellan localize --adapt on`). Off
-  // by default: over 1000 m on the unchanged Stanford layout, seed 1, it raised the mean error
-  // from 1.9 to 2.4 in and the maximum from 7.1 to 27.3 in (README, "Continuous
-  // localization", for the other seeds and the rearranged layout).
+  // by default: over 1000 m, ten seeds, it changes the errors by no more than the seeds do
+  // (Stanford mean 1.70 against 1.72 in unchanged, 1.83 against 1.84 in with the furniture
+  // moved; ncarai 1.44 against 1.45 in), so the taught map is not rewritten unasked
+  // (README, "Continuous localization").
   bool adapt_map = false;
   MapAdaptationOptions adaptation;
 };

@@ -12,6 +12,7 @@ const char* validate(const MapAdaptationOptions& o) {
   if (!(o.weight > 0.0 && o.weight <= 1.0)) return "map adaptation weight must be in (0, 1]";
   if (o.max_step < 1) return "map adaptation max_step must be >= 1";
   if (o.min_evidence < 1) return "map adaptation min_evidence must be >= 1";
+  if (o.edge_cells < 1 || o.edge_cells > 8) return "map adaptation edge_cells must be in [1, 8]";
   if (!(o.max_correction_m >= 0.0)) return "adaptation max_correction_m must be >= 0";
   if (!(o.max_correction_rad >= 0.0)) return "adaptation max_correction_rad must be >= 0";
   if (o.persist_passes < 1 || o.persist_passes > 255)
@@ -22,10 +23,10 @@ const char* validate(const MapAdaptationOptions& o) {
 
 namespace {
 
-// Whether any cell of g within one cell of (x, y) (itself included) is occupied.
-bool occupied_near(const grid::EvidenceGrid& g, int x, int y) {
-  for (int dy = -1; dy <= 1; ++dy)
-    for (int dx = -1; dx <= 1; ++dx) {
+// Whether any cell of g within r cells of (x, y) (Chebyshev; itself included) is occupied.
+bool occupied_near(const grid::EvidenceGrid& g, int x, int y, int r) {
+  for (int dy = -r; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx) {
       const int cx = x + dx, cy = y + dy;
       if (cx >= 0 && cy >= 0 && cx < g.width() && cy < g.height() &&
           g.state(cx, cy) == grid::CellState::kOccupied)
@@ -83,10 +84,11 @@ int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_te
       if (held == grid::CellState::kUnknown && !o.extend_into_unknown) continue;
       const int cell = jy * w + jx;
       if (memory != nullptr && seen == held) memory->agree(cell);
+      const int e = o.edge_cells;
       if (seen == grid::CellState::kOccupied) {
-        if (held == grid::CellState::kOccupied || occupied_near(room, jx, jy)) continue;
-      } else if (occupied_near(short_term, sx, sy) ||
-                 (held == grid::CellState::kFree && occupied_near(room, jx, jy))) {
+        if (held == grid::CellState::kOccupied || occupied_near(room, jx, jy, e)) continue;
+      } else if (occupied_near(short_term, sx, sy, e) ||
+                 (held == grid::CellState::kFree && occupied_near(room, jx, jy, 1))) {
         continue;
       }
       const int r = room.log_odds(jx, jy);

@@ -31,12 +31,22 @@ struct MapAdaptationOptions {
   // whose short-term grids started at least vote_spacing_m of travel apart (the staggered
   // grids overlap, and a person standing still is in all of them). A pass that agrees with
   // the map clears the cell's votes. So a person has to stand in the same spot for several
-  // metres of the robot's travel to enter the map, and a moved table enters after a few.
-  int persist_passes = 3;
+  // metres of the robot's travel to enter the map, and a moved table enters after five
+  // passes. Three let in more of the disagreement between the sonar-taught maps and the
+  // laser's short-term grids on an unchanged layout (Stanford, 1000 m, ten seeds: 216 state
+  // changes per run with three, 122 with five).
+  int persist_passes = 5;
   double vote_spacing_m = 2.0;
   // Whether cells the taught map never sensed may become known. Off: adaptation corrects what
   // the map says and never extends it, so on an unchanged layout it has next to nothing to do.
   bool extend_into_unknown = false;
+  // A pass changes a cell's state only away from what stays: an occupied room cell is cleared
+  // only when the short-term grid has no occupied cell within this many cells of it, and a
+  // cell becomes occupied only when the room has none within as many. Nearer, the two grids
+  // see the same wall a cell apart -- a wall face on a cell boundary, a registration a
+  // fraction of a cell off, grazing laser rays that clear the cell in front of a wall -- and
+  // each pass would thin, thicken or move it while nothing in the room moved.
+  int edge_cells = 2;
 };
 
 // Per-cell votes of one room grid (fixed size; cleared when another room becomes active).

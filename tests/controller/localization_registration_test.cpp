@@ -335,7 +335,9 @@ TEST_CASE("map adaptation changes a cell's state only after passes metres apart 
   using controller::localization::adapt_room_grid;
   using controller::localization::AdaptationMemory;
   using controller::localization::MapAdaptationOptions;
-  MapAdaptationOptions o;  // 3 votes, 2 m apart
+  MapAdaptationOptions o;
+  o.persist_passes = 3;  // the test counts three votes, 2 m apart
+  REQUIRE(o.vote_spacing_m == 2.0);
   EvidenceGrid room, seen_person, seen_free;
   AdaptationMemory memory(room.width() * room.height());
   const controller::match::CellTransform identity{};
@@ -375,4 +377,38 @@ TEST_CASE("map adaptation changes a cell's state only after passes metres apart 
   CHECK(room.state(90, 90) == CellState::kUnknown);
   adapt_room_grid(room, seen_new, identity, o, &memory, 44.0);
   CHECK(room.state(90, 90) == CellState::kFree);
+}
+
+TEST_CASE("map adaptation leaves a wall alone that the short-term grid sees a cell or two off",
+          "[unit]") {
+  // The taught wall lies on row 50; the short-term grids see it on row 52 (a wall face on a
+  // cell boundary, grazing rays clearing the cell in front of it, a registration a fraction of
+  // a cell off) and free space over row 50. Nothing moved: the wall must stay where it is.
+  using controller::localization::adapt_room_grid;
+  using controller::localization::AdaptationMemory;
+  using controller::localization::MapAdaptationOptions;
+  EvidenceGrid room, seen;
+  for (int x = 30; x < 90; ++x) {
+    room.set_log_odds(x, 50, 300);
+    for (int y = 40; y < 50; ++y) room.set_log_odds(x, y, -200);
+    seen.set_log_odds(x, 52, 300);
+    for (int y = 40; y < 52; ++y) seen.set_log_odds(x, y, -200);
+  }
+  const controller::match::CellTransform identity{};
+  auto passes = [&](const MapAdaptationOptions& o) {
+    EvidenceGrid g;
+    g.copy_from(room);
+    AdaptationMemory memory(g.width() * g.height());
+    for (int k = 0; k < 10; ++k) adapt_room_grid(g, seen, identity, o, &memory, 3.0 * k);
+    int wall = 0;
+    for (int x = 30; x < 90; ++x) wall += g.state(x, 50) == CellState::kOccupied;
+    return wall;
+  };
+  const MapAdaptationOptions o;
+  REQUIRE(o.edge_cells == 2);
+  CHECK(passes(o) == 60);
+  // One cell of margin is not enough: the wall is erased in ten passes.
+  MapAdaptationOptions narrow;
+  narrow.edge_cells = 1;
+  CHECK(passes(narrow) == 0);
 }
