@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "hal/map_server.hpp"
 #include "storage/grid_table.hpp"
@@ -141,6 +142,28 @@ GridRecord import_map_files(const std::string& yaml_path, const MapImportOptions
       image.is_absolute() ? image.string()
                           : (std::filesystem::path(yaml_path).parent_path() / image).string();
   return grid_from_map_text(yaml_text, yaml_path, read_whole(image_path), image_path, options);
+}
+
+GridComparison compare_grids(const GridRecord& a, const GridRecord& b) {
+  if (a.width != b.width || a.height != b.height || a.resolution_m != b.resolution_m ||
+      a.origin != b.origin || a.cells.size() != b.cells.size())
+    throw std::invalid_argument("the grids differ in size, resolution or centre (" + std::to_string(a.width) +
+                       " x " + std::to_string(a.height) + " against " + std::to_string(b.width) +
+                       " x " + std::to_string(b.height) + ")");
+  GridComparison c;
+  for (std::size_t i = 0; i < a.cells.size(); ++i) {
+    const int x = (a.cells[i] > 0) - (a.cells[i] < 0), y = (b.cells[i] > 0) - (b.cells[i] < 0);
+    if (x != 0 && y != 0) {
+      ++c.both;
+      c.agree += x == y;
+      c.occupied_free += x > 0 && y < 0;
+      c.free_occupied += x < 0 && y > 0;
+    } else {
+      c.only_a += x != 0 && y == 0;
+      c.only_b += x == 0 && y != 0;
+    }
+  }
+  return c;
 }
 
 }  // namespace magellan::storage

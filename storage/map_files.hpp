@@ -47,4 +47,16 @@ GridRecord grid_from_map_text(const std::string& yaml_text, const std::string& y
                               const std::string& pgm_bytes, const std::string& image_source,
                               const MapImportOptions& options = {});
 
+// Cell states of two grids of the same geometry compared (state = sign of the log-odds).
+struct GridComparison {
+  long both = 0;           // cells known in both
+  long agree = 0;          // ... in the same state
+  long occupied_free = 0;  // occupied in a, free in b
+  long free_occupied = 0;  // free in a, occupied in b
+  long only_a = 0, only_b = 0;  // known in one grid only
+};
+
+// Throws std::invalid_argument when the grids differ in size, resolution or centre.
+GridComparison compare_grids(const GridRecord& a, const GridRecord& b);
+
 }  // namespace magellan::storage

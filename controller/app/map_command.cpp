@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "controller/app/commands.hpp"
 #include "controller/app/report.hpp"
@@ -20,6 +21,12 @@ struct ExportArgs {
   std::string room;
   std::string place;
   std::string out;
+};
+
+struct CompareArgs {
+  std::string db;
+  std::string with;
+  std::string room;
 };
 
 struct ImportArgs {
@@ -93,11 +100,54 @@ void run_import(const ImportArgs& a) {
   print_grid("magellan map import: " + a.in + " -> room '" + a.room + "' in " + a.db, grid);
 }
 
+// Cell by cell, the states of two databases' grids of each room (storage::compare_grids).
+void run_compare(const CompareArgs& a) {
+  storage::Database da(a.db, storage::OpenMode::kReadOnly);
+  storage::Database db(a.with, storage::OpenMode::kReadOnly);
+  storage::MapStore ma(da), mb(db);
+  std::vector<std::string> rooms;
+  if (!a.room.empty()) {
+    rooms.push_back(a.room);
+  } else {
+    for (const auto& n : ma.room_names())
+      if (mb.read_room(n)) rooms.push_back(n);
+    if (rooms.empty())
+      throw std::runtime_error(a.db + " and " + a.with + " have no room in common (rooms: " +
+                               joined(ma.room_names()) + " and " + joined(mb.room_names()) + ")");
+  }
+  Table t({"room", "known in both", "agree", "occupied / free", "free / occupied", "known only in A",
+           "known only in B"});
+  long total[6] = {};
+  for (const auto& name : rooms) {
+    const auto ra = ma.read_room(name), rb = mb.read_room(name);
+    if (!ra) throw std::runtime_error(a.db + ": no room named '" + name + "' (rooms: " + joined(ma.room_names()) + ")");
+    if (!rb) throw std::runtime_error(a.with + ": no room named '" + name + "' (rooms: " + joined(mb.room_names()) + ")");
+    storage::GridComparison c;
+    try {
+      c = storage::compare_grids(ra->grid, rb->grid);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("room '" + name + "': " + e.what());
+    }
+    const long n[6] = {c.both, c.agree, c.occupied_free, c.free_occupied, c.only_a, c.only_b};
+    for (int k = 0; k < 6; ++k) total[k] += n[k];
+    t.row({name, std::to_string(n[0]), std::to_string(n[1]), std::to_string(n[2]), std::to_string(n[3]),
+           std::to_string(n[4]), std::to_string(n[5])});
+  }
+  if (rooms.size() > 1)
+    t.row({"all", std::to_string(total[0]), std::to_string(total[1]), std::to_string(total[2]),
+           std::to_string(total[3]), std::to_string(total[4]), std::to_string(total[5])});
+  std::cout << "magellan map compare: A = " << a.db << ", B = " << a.with
+            << " (occupied / free: occupied in A, free in B)\n\n"
+            << t.render();
+}
+
 }  // namespace
 
 void add_map_command(CLI::App& app) {
   CLI::App* map = app.add_subcommand(
-      "map", "Export or import a room or place grid as a ROS map_server PGM + YAML pair.");
+      "map",
+      "Export or import a room or place grid as a ROS map_server PGM + YAML pair, or compare the\n"
+      "room grids of two databases.");
   map->require_subcommand(1);
 
   auto ex = std::make_shared<ExportArgs>();
@@ -110,6 +160,17 @@ void add_map_command(CLI::App& app) {
   e->add_option("--place", ex->place, "Place whose grid to export");
   e->add_option("--out", ex->out, "YAML file to write; the image goes beside it as .pgm")->required();
   e->callback([ex] { run_export(*ex); });
+
+  auto cmp = std::make_shared<CompareArgs>();
+  CLI::App* c = map->add_subcommand(
+      "compare",
+      "Compare the room grids of two databases cell by cell (e.g. a taught map against the same\n"
+      "map after `localize --adapt on`, or against one taught in another layout): cells known in\n"
+      "both, agreeing, occupied in one and free in the other, known in one only.");
+  c->add_option("--db", cmp->db, "Database A")->required();
+  c->add_option("--with", cmp->with, "Database B")->required();
+  c->add_option("--room", cmp->room, "Only this room (default: every room both hold)");
+  c->callback([cmp] { run_compare(*cmp); });
 
   auto im = std::make_shared<ImportArgs>();
   CLI::App* i = map->add_subcommand(

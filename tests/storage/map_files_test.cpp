@@ -17,6 +17,28 @@ std::uint8_t pixel(const std::string& pgm, int width, int height, int column, in
   return static_cast<std::uint8_t>(pgm[header + static_cast<std::size_t>(row) * width + column]);
 }
 
+TEST_CASE("two grids compare cell by cell by state, and only at the same geometry", "[unit]") {
+  GridRecord a = test::sample_grid("room", 4, 2, 3);
+  a.cells = {5, -5, 0, 7, -1, 0, 3, -2};
+  GridRecord b = a;
+  b.cells = {9, 4, 0, 0, -8, 6, -3, -2};
+  const GridComparison c = compare_grids(a, b);
+  CHECK(c.both == 5);           // cells 0, 1, 4, 6, 7
+  CHECK(c.agree == 3);          // 0 (occupied), 4 and 7 (free)
+  CHECK(c.occupied_free == 1);  // 6
+  CHECK(c.free_occupied == 1);  // 1
+  CHECK(c.only_a == 1);         // 3
+  CHECK(c.only_b == 1);         // 5
+  const GridComparison same = compare_grids(a, a);
+  CHECK(same.agree == same.both);
+  CHECK(same.both == 6);
+  GridRecord moved = a;
+  moved.origin.x += 0.1;
+  CHECK_THROWS_AS(compare_grids(a, moved), std::invalid_argument);
+  GridRecord wider = test::sample_grid("room", 8, 2, 3);
+  CHECK_THROWS_AS(compare_grids(a, wider), std::invalid_argument);
+}
+
 TEST_CASE("a map file round trip keeps every cell's three-state class", "[unit]") {
   test::TempDir dir;
   const GridRecord grid = test::sample_grid("room", 96, 64, 17);  // not square: rows vs columns
