@@ -19,6 +19,8 @@ const char* validate(const RegistrationOptions& o) {
   if (o.profile_cells < 0 || o.profile_cells > 8) return "registration profile_cells must be in [0, 8]";
   if (!(o.flat_fraction >= 0.0 && o.flat_fraction < 1.0))
     return "registration flat_fraction must be in [0, 1)";
+  if (!(o.turned_step_rad > 0.0 && o.turned_step_rad < 0.2))
+    return "registration turned_step_rad must be in (0, 0.2)";
   if (o.min_occupied_cells < 0 || o.min_score < 0 || o.min_occupied_agreement < 0)
     return "registration cell thresholds must be >= 0";
   if (!(o.min_agreement >= 0.0 && o.min_agreement <= 1.0))
@@ -114,24 +116,37 @@ void Registration::begin_profile() {
   const double bound = climb_options().max_offset_m / room_->resolution();
   half_ = options_.profile_cells == 0 ? 0 : std::max(options_.profile_cells, static_cast<int>(std::ceil(bound)));
   sample_ = 0;
-  far_x_ = far_y_ = near_x_ = near_y_ = std::numeric_limits<int>::min();
+  far_x_ = far_y_ = near_x_ = near_y_ = turned_ = std::numeric_limits<int>::min();
   profiling_ = climb().result().valid && half_ > 0;
 }
 
 void Registration::profile_step() {
   const int side = 2 * half_ + 1;
-  if (sample_ == side * side / 2) ++sample_;  // the centre is the best itself
-  const int i = sample_ % side - half_, j = sample_ / side - half_;
+  const int slides = side * side;
+  if (sample_ == slides / 2) ++sample_;  // the centre is the best itself
   match::CellTransform t = best_t_;
-  t.x += i;
-  t.y += j;
-  const int s = match::reference_score(*short_term_, *room_, t, match::Metric::kKnownOnly);
+  int s = 0;
+  if (sample_ < slides) {
+    const int i = sample_ % side - half_, j = sample_ / side - half_;
+    t.x += i;
+    t.y += j;
+    s = match::reference_score(*short_term_, *room_, t, match::Metric::kKnownOnly);
+    if (std::abs(i) >= 2) far_x_ = std::max(far_x_, s);
+    if (std::abs(j) >= 2) far_y_ = std::max(far_y_, s);
+    if (i != 0) near_x_ = std::max(near_x_, s);
+    if (j != 0) near_y_ = std::max(near_y_, s);
+  } else {
+    // Turned by +-1 and +-2 of the climb's first rotation steps, within a cell of the best.
+    const int k = sample_ - slides;
+    const int turn = k / 9 < 2 ? k / 9 - 2 : k / 9 - 1;  // -2, -1, 1, 2
+    t.x += k % 3 - 1;
+    t.y += k % 9 / 3 - 1;
+    t.theta += turn * options_.turned_step_rad;
+    s = match::reference_score(*short_term_, *room_, t, match::Metric::kKnownOnly);
+    turned_ = std::max(turned_, s);
+  }
   ++centre_evaluations_;
-  if (std::abs(i) >= 2) far_x_ = std::max(far_x_, s);
-  if (std::abs(j) >= 2) far_y_ = std::max(far_y_, s);
-  if (i != 0) near_x_ = std::max(near_x_, s);
-  if (j != 0) near_y_ = std::max(near_y_, s);
-  if (++sample_ >= side * side) profiling_ = false;
+  if (++sample_ >= slides + (options_.turned_profile ? kTurnedSamples : 0)) profiling_ = false;
 }
 
 match::CellTransform Registration::along(int axis, double steps) const {
@@ -221,6 +236,7 @@ void Registration::judge() {
     const double flat = options_.flat_fraction * best_score_;
     r.flat_x = r.deficit_x < flat;
     r.flat_y = r.deficit_y < flat;
+    if (turned_ != std::numeric_limits<int>::min()) r.turned_lead = best_score_ - turned_;
   }
   const double min_margin = options_.min_margin_fraction * r.score;
   if (!m.valid) {
@@ -229,7 +245,8 @@ void Registration::judge() {
              r.occupied_agreement < options_.min_occupied_agreement ||
              r.occupied_fraction < options_.min_occupied_fraction) {
     r.status = RegistrationStatus::kWeak;
-  } else if (r.flat_x && r.flat_y) {
+  } else if ((r.flat_x && r.flat_y) || r.turned_lead < 0) {
+    // Both axes flat, or a higher peak a degree or two off the one the climb stopped on.
     r.status = RegistrationStatus::kAmbiguous;
   } else if (r.flat_x || r.flat_y) {
     // The pinned axis needs its own lead: the best one or more cells off along it.

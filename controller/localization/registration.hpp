@@ -82,6 +82,12 @@ struct RegistrationOptions {
   // With one axis flat and the other not, correct the other axis and the heading only
   // (kPartial) instead of rejecting the match; both flat: ambiguous.
   bool partial_corrections = true;
+  // The profile also scores the 3 x 3 cells around the best turned by -2, -1, +1 and +2
+  // turned_step_rad (36 samples). One scoring above the best means the climb stopped on a
+  // lower peak -- started a degree or so off, it turned the wrong way -- and the match is
+  // ambiguous: no correction rather than a wrong heading.
+  bool turned_profile = true;
+  double turned_step_rad = hal::deg_to_rad(1.0);
 };
 
 const char* validate(const RegistrationOptions& options);
@@ -118,6 +124,8 @@ struct RegistrationResult {
   // is below flat_fraction of the score. Without a profile: deficits 0, no axis flat.
   int deficit_x = 0, deficit_y = 0;
   bool flat_x = false, flat_y = false;
+  // Best score minus the best of the turned samples (turned_profile); negative: ambiguous.
+  int turned_lead = 0;
   bool accepted() const {
     return status == RegistrationStatus::kAccepted || status == RegistrationStatus::kAtBound ||
            status == RegistrationStatus::kPartial;
@@ -173,9 +181,10 @@ class Registration {
   // The profile around the best (see RegistrationOptions::profile_cells): the next sample, the
   // square's half-width in cells, and the best score two or more cells away along x, along y,
   // and one or more cells away along x, along y.
+  static constexpr int kTurnedSamples = 36;
   bool profiling_ = false;
   int sample_ = 0, half_ = 0;
-  int far_x_ = 0, far_y_ = 0, near_x_ = 0, near_y_ = 0;
+  int far_x_ = 0, far_y_ = 0, near_x_ = 0, near_y_ = 0, turned_ = 0;
   const grid::EvidenceGrid* short_term_ = nullptr;
   const grid::EvidenceGrid* room_ = nullptr;
   match::SearchStatus status_ = match::SearchStatus::kIdle;

@@ -199,6 +199,47 @@ TEST_CASE("in a corridor registration corrects across it and in heading, not alo
   CHECK(p.evaluations < r.evaluations);
 }
 
+TEST_CASE("a higher peak a degree or two off the climb's answer makes the match ambiguous",
+          "[integration]") {
+  hal::Rng rng(31);
+  int good_accepted = 0;
+  for (int k = 0; k < 4; ++k) {
+    Scenario s;
+    build(s, rng);
+    const hal::Pose2 initial{s.origin.x + 0.03, s.origin.y - 0.02,
+                             hal::wrap_angle(s.origin.theta + hal::deg_to_rad(1.8))};
+    // The right answer leads the turned samples ...
+    Registration reg(RegistrationOptions{});
+    const RegistrationResult good = run(reg, s.short_term, s.room, initial, 1 << 30);
+    INFO("room " << k << ": " << to_string(good.status) << " turned lead " << good.turned_lead);
+    if (good.accepted()) {
+      ++good_accepted;
+      CHECK(good.turned_lead >= 0);
+      CHECK(std::abs(hal::wrap_angle(good.found.theta - s.origin.theta)) <= hal::deg_to_rad(0.5));
+    }
+    // ... while a climb that cannot turn (a rotation step and bound far below the error) stops
+    // 1.8 deg off, where the turned samples find the better peak.
+    RegistrationOptions stiff;
+    stiff.climb.initial_step_rad = hal::deg_to_rad(0.02);
+    stiff.climb.min_step_rad = hal::deg_to_rad(0.01);
+    stiff.climb.max_rotation_rad = hal::deg_to_rad(0.05);
+    stiff.climb.distinct_rotation_rad = hal::deg_to_rad(0.05);
+    Registration held(stiff);
+    const RegistrationResult r = run(held, s.short_term, s.room, initial, 1 << 30);
+    INFO("stiff: " << to_string(r.status) << " turned lead " << r.turned_lead << " margin " << r.margin);
+    CHECK(r.turned_lead < 0);
+    CHECK(!r.accepted());
+    // The turned samples cost 36 evaluations and change nothing else.
+    stiff.turned_profile = false;
+    Registration blind(stiff);
+    const RegistrationResult b = run(blind, s.short_term, s.room, initial, 1 << 30);
+    CHECK(b.evaluations == r.evaluations - 36);
+    CHECK(b.found == r.found);
+    CHECK(b.turned_lead == 0);
+  }
+  CHECK(good_accepted >= 3);
+}
+
 TEST_CASE("registration does not depend on how the job is sliced", "[integration]") {
   hal::Rng rng(8);
   Scenario s;
