@@ -132,6 +132,7 @@ struct RegistrationRow {
   int score, margin;
   double agreement, occupied_fraction;
   int deficit_x, deficit_y;  // the profile's lead over slides along the room's x and y
+  int turned_lead;           // ... and over the turned samples
   double correction_m;  // applied at the robot (0 when rejected)
   double error_m;       // the pose error against the truth just before
 };
@@ -247,7 +248,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
           res.partial += r.status == controller::localization::RegistrationStatus::kPartial;
           res.registrations.push_back({simulator.stats().distance_m, controller::localization::to_string(r.status),
                                        r.recovery, r.score, r.margin, r.agreement, r.occupied_fraction,
-                                       r.deficit_x, r.deficit_y, ok ? e.value : 0.0, s_err});
+                                       r.deficit_x, r.deficit_y, r.turned_lead, ok ? e.value : 0.0, s_err});
           break;
         }
         default: break;
@@ -376,11 +377,11 @@ void run_localize(const LocalizeArgs& a) {
     std::ofstream f(a.registrations);
     if (!f) throw std::runtime_error("cannot write " + a.registrations);
     f << "distance_m,status,recovery,score,margin,agreement,occupied_fraction,deficit_x,deficit_y,"
-         "correction_in,error_before_in\n";
+         "turned_lead,correction_in,error_before_in\n";
     for (const RegistrationRow& r : cl.registrations)
       f << r.distance_m << ',' << r.status << ',' << (r.recovery ? 1 : 0) << ',' << r.score << ','
         << r.margin << ',' << r.agreement << ',' << r.occupied_fraction << ',' << r.deficit_x
-        << ',' << r.deficit_y << ',' << r.correction_m * kInchesPerMetre << ','
+        << ',' << r.deficit_y << ',' << r.turned_lead << ',' << r.correction_m * kInchesPerMetre << ','
         << r.error_m * kInchesPerMetre << '\n';
     std::cout << "wrote " << a.registrations << '\n';
   }
@@ -426,7 +427,7 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "Write the error against distance travelled as CSV to this file");
   cmd->add_option("--registrations", args->registrations,
                   "Write every registration of the continuous-localization run (status, score, "
-                  "margin, agreement, the profile's leads over slides along x and y, correction, "
+                  "margin, agreement, the profile's leads over slides along x and y and over turns, correction, "
                   "the error before it) as CSV to this file");
   cmd->callback([args] { run_localize(*args); });
 }
