@@ -427,8 +427,8 @@ void add_localize_command(CLI::App& app) {
   cmd->add_option("--csv", args->csv, "Write the error against distance travelled as CSV to this file");
   cmd->add_option("--registrations", args->registrations,
                   "Write every registration of the continuous-localization run (status, score, "
-                  "margin, agreement, the profile's leads over slides along x and y and over turns, correction, "
-                  "the error before it) as CSV to this file");
+                  "margin, agreement, the profile's leads over slides along x and y and over "
+                  "turns, correction, the error before it) as CSV to this file");
   cmd->callback([args] { run_localize(*args); });
 }
 
