@@ -136,7 +136,7 @@ void Registration::profile_step() {
     if (i != 0) near_x_ = std::max(near_x_, s);
     if (j != 0) near_y_ = std::max(near_y_, s);
   } else {
-    // Turned by +-1 and +-2 of the climb's first rotation steps, within a cell of the best.
+    // Turned by +-1 and +-2 turned_step_rad, within a cell of the best.
     const int k = sample_ - slides;
     const int turn = k / 9 < 2 ? k / 9 - 2 : k / 9 - 1;  // -2, -1, 1, 2
     t.x += k % 3 - 1;
