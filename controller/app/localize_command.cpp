@@ -245,7 +245,6 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
           ++(ok ? res.accepted : res.rejected);
           if (ok) correction_sum += e.value;
           const controller::localization::RegistrationResult& r = ctl.localizer().last();
-          res.partial += r.status == controller::localization::RegistrationStatus::kPartial;
           res.registrations.push_back({simulator.stats().distance_m, controller::localization::to_string(r.status),
                                        r.recovery, r.score, r.margin, r.agreement, r.occupied_fraction,
                                        r.deficit_x, r.deficit_y, r.turned_lead, ok ? e.value : 0.0, s_err});
@@ -273,6 +272,7 @@ RunResult run_once(const LocalizeArgs& a, const sim::World& world, bool localize
   res.recoveries = ls.recoveries;
   res.translation_scale = ctl.snapshot().translation_scale;
   res.recovered = ls.recovered;
+  res.partial = ls.partial;
   res.adapted_cells = ls.adapted_cells;
   res.adapted_state_changes = ls.adapted_state_changes;
   // What the map learned outlives the run: the adapted room grids go back to the database.

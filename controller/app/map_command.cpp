@@ -4,6 +4,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "controller/app/commands.hpp"
@@ -44,6 +45,16 @@ std::string joined(const std::vector<std::string>& names) {
   return s;
 }
 
+// The room `name` of the database at db_path, or an error naming the rooms it has.
+storage::RoomRecord room_or_throw(storage::MapStore& maps, const std::string& db_path,
+                                  const std::string& name) {
+  auto room = maps.read_room(name);
+  if (!room)
+    throw std::runtime_error(db_path + ": no room named '" + name + "' (rooms: " +
+                             joined(maps.room_names()) + ")");
+  return std::move(*room);
+}
+
 void print_grid(const std::string& title, const storage::GridRecord& g) {
   std::size_t occupied = 0, free = 0;
   for (const auto c : g.cells) {
@@ -69,11 +80,7 @@ void run_export(const ExportArgs& a) {
   storage::GridRecord grid;
   std::string what;
   if (!a.room.empty()) {
-    const auto room = maps.read_room(a.room);
-    if (!room)
-      throw std::runtime_error(a.db + ": no room named '" + a.room + "' (rooms: " +
-                               joined(maps.room_names()) + ")");
-    grid = room->grid;
+    grid = room_or_throw(maps, a.db, a.room).grid;
     what = "room '" + a.room + "'";
   } else {
     const auto place = maps.read_place(a.place);
@@ -117,25 +124,23 @@ void run_compare(const CompareArgs& a) {
   }
   Table t({"room", "known in both", "agree", "occupied / free", "free / occupied", "known only in A",
            "known only in B"});
-  long total[6] = {};
+  auto row = [&t](const std::string& name, const storage::GridComparison& c) {
+    t.row({name, std::to_string(c.both), std::to_string(c.agree), std::to_string(c.occupied_free),
+           std::to_string(c.free_occupied), std::to_string(c.only_a), std::to_string(c.only_b)});
+  };
+  storage::GridComparison total;
   for (const auto& name : rooms) {
-    const auto ra = ma.read_room(name), rb = mb.read_room(name);
-    if (!ra) throw std::runtime_error(a.db + ": no room named '" + name + "' (rooms: " + joined(ma.room_names()) + ")");
-    if (!rb) throw std::runtime_error(a.with + ": no room named '" + name + "' (rooms: " + joined(mb.room_names()) + ")");
     storage::GridComparison c;
     try {
-      c = storage::compare_grids(ra->grid, rb->grid);
+      c = storage::compare_grids(room_or_throw(ma, a.db, name).grid, room_or_throw(mb, a.with, name).grid);
     } catch (const std::invalid_argument& e) {
       throw std::runtime_error("room '" + name + "': " + e.what());
     }
-    const long n[6] = {c.both, c.agree, c.occupied_free, c.free_occupied, c.only_a, c.only_b};
-    for (int k = 0; k < 6; ++k) total[k] += n[k];
-    t.row({name, std::to_string(n[0]), std::to_string(n[1]), std::to_string(n[2]), std::to_string(n[3]),
-           std::to_string(n[4]), std::to_string(n[5])});
+    total.both += c.both, total.agree += c.agree, total.occupied_free += c.occupied_free;
+    total.free_occupied += c.free_occupied, total.only_a += c.only_a, total.only_b += c.only_b;
+    row(name, c);
   }
-  if (rooms.size() > 1)
-    t.row({"all", std::to_string(total[0]), std::to_string(total[1]), std::to_string(total[2]),
-           std::to_string(total[3]), std::to_string(total[4]), std::to_string(total[5])});
+  if (rooms.size() > 1) row("all", total);
   std::cout << "magellan map compare: A = " << a.db << ", B = " << a.with
             << " (occupied / free: occupied in A, free in B)\n\n"
             << t.render();

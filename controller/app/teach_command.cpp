@@ -35,10 +35,7 @@ void run_teach(const TeachArgs& a) {
   const hal::RobotConfig robot = hal::default_robot_config();
   sim::Simulator simulator(world, robot, sim::default_sim_config(), a.seed);
   simulator.set_people_enabled(a.people == "on");
-  if (!a.layout.empty()) {
-    if (!world.find_layout(a.layout)) throw std::runtime_error(world.source + ": no layout '" + a.layout + "'");
-    simulator.apply_layout(a.layout);
-  }
+  if (!a.layout.empty()) simulator.apply_layout(a.layout);  // throws on a layout the world lacks
   controller::core::Controller ctl(robot, controller::core::ControllerOptions{});
   Host host(simulator, ctl);
   TeachingWriter writer(a.db, a.replace, world, a.seed,

@@ -76,6 +76,7 @@ TeachReport teach_world(sim::Simulator& sim, controller::core::Controller& ctl, 
     c.type = CommandType::kAddRoomViewpoint;
     c.name = Name(vp.room);
     sweep_s += sweep_at(sim, ctl, host, vp.room, vp.pose, c, EventType::kViewpointAdded, on_event);
+    rep.sonar_readings += ctl.snapshot().sweep_sonar_readings;
     rep.sonar_dropped += ctl.snapshot().sweep_sonar_dropped;
     ++rep.viewpoints;
     if (progress) progress(++done, total);
@@ -86,6 +87,7 @@ TeachReport teach_world(sim::Simulator& sim, controller::core::Controller& ctl, 
     c.name = Name(p.name);
     c.room = Name(p.room);
     sweep_s += sweep_at(sim, ctl, host, p.room, p.pose, c, EventType::kPlaceTaught, on_event);
+    rep.sonar_readings += ctl.snapshot().sweep_sonar_readings;
     rep.sonar_dropped += ctl.snapshot().sweep_sonar_dropped;
     ++rep.places;
     if (progress) progress(++done, total);
@@ -122,7 +124,6 @@ TeachReport teach_world(sim::Simulator& sim, controller::core::Controller& ctl, 
   }
   rep.rooms = map.room_count();
   rep.sweep_seconds_mean = total > 0 ? sweep_s / total : 0.0;
-  rep.sonar_readings = total * ctl.options().sweep.sonar_sets * hal::kSonarCount;
   rep.simulated_seconds = static_cast<double>(sim.now_us() - start_us) * 1e-6;
   return rep;
 }

@@ -161,6 +161,7 @@ void Controller::start_sweep(SweepPurpose purpose, int target, const Command& c)
   snap_.activity = Activity::kSweeping;
   snap_.sweep_sets_taken = 0;
   snap_.sweep_ticks = 0;
+  snap_.sweep_sonar_readings = 0;
   snap_.sweep_sonar_dropped = 0;
 }
 
@@ -194,6 +195,7 @@ void Controller::step_sweep(const hal::SensorFrame& frame, Velocities* v) {
   } else if (a == SweepAction::kDone) {
     if (gate != nullptr) {
       const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar());
+      snap_.sweep_sonar_readings = n.fused + n.dropped;
       snap_.sweep_sonar_dropped = n.dropped;
     }
     finish_sweep();

@@ -43,7 +43,8 @@ struct Snapshot {
   hal::Pose2 goal;
   int sweep_sets_taken = 0;          // progress of the current sweep
   int sweep_ticks = 0;               // ticks the last (or current) sweep took
-  int sweep_sonar_dropped = 0;       // sonar readings of the last sweep the laser contradicted
+  int sweep_sonar_readings = 0;      // sonar readings the last sweep held for the laser gate
+  int sweep_sonar_dropped = 0;       // ... of which the laser contradicted
   std::int64_t job_work = 0;         // work units the current/last job has spent
   int job_ticks = 0;                 // ticks the current/last job has taken
   recognition::RecognitionResult last_recognition;

@@ -124,6 +124,7 @@ bool Localizer::step(grid::EvidenceGrid& room, std::int64_t work_budget) {
   if (r.accepted()) {
     ++stats_.accepted;
     stats_.recovered += r.recovery;
+    stats_.partial += r.status == RegistrationStatus::kPartial;
     rejected_in_row_ = 0;
     const MapAdaptationOptions& ad = options_.adaptation;
     const bool confirms = r.status == RegistrationStatus::kAccepted && !r.recovery &&

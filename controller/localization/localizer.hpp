@@ -82,6 +82,7 @@ struct LocalizerStats {
   std::uint64_t adapted_state_changes = 0;  // of those, cells whose state changed
   std::uint64_t recoveries = 0;     // registrations searched within the recovery bounds
   std::uint64_t recovered = 0;      // ... and accepted
+  std::uint64_t partial = 0;        // accepted along one axis only (RegistrationStatus::kPartial)
   double correction_sum_m = 0.0;    // sum of accepted corrections' translations at the robot
   double correction_sum_rad = 0.0;  // ... and of their |rotation|
 };

@@ -11,6 +11,9 @@ using namespace magellan;
 using controller::grid::CellState;
 using controller::grid::EvidenceGrid;
 using controller::grid::SensorFuser;
+using controller::localization::adapt_room_grid;
+using controller::localization::AdaptationMemory;
+using controller::localization::MapAdaptationOptions;
 using controller::localization::Registration;
 using controller::localization::RegistrationOptions;
 using controller::localization::RegistrationResult;
@@ -339,8 +342,6 @@ TEST_CASE("a wrong-room grid or a featureless grid is rejected, not applied", "[
 }
 
 TEST_CASE("map adaptation lets a lasting change in and washes a passing one out", "[unit]") {
-  using controller::localization::adapt_room_grid;
-  using controller::localization::MapAdaptationOptions;
   const MapAdaptationOptions o;
   EvidenceGrid room, seen_free, seen_person;
   for (int y = 60; y < 68; ++y)
@@ -373,9 +374,6 @@ TEST_CASE("map adaptation lets a lasting change in and washes a passing one out"
 
 TEST_CASE("map adaptation changes a cell's state only after passes metres apart agree",
           "[unit]") {
-  using controller::localization::adapt_room_grid;
-  using controller::localization::AdaptationMemory;
-  using controller::localization::MapAdaptationOptions;
   MapAdaptationOptions o;
   o.persist_passes = 3;  // the test counts three votes, 2 m apart
   REQUIRE(o.vote_spacing_m == 2.0);
@@ -425,9 +423,6 @@ TEST_CASE("map adaptation leaves a wall alone that the short-term grid sees a ce
   // The taught wall lies on row 50; the short-term grids see it on row 52 (a wall face on a
   // cell boundary, grazing rays clearing the cell in front of it, a registration a fraction of
   // a cell off) and free space over row 50. Nothing moved: the wall must stay where it is.
-  using controller::localization::adapt_room_grid;
-  using controller::localization::AdaptationMemory;
-  using controller::localization::MapAdaptationOptions;
   EvidenceGrid room, seen;
   for (int x = 30; x < 90; ++x) {
     room.set_log_odds(x, 50, 300);

@@ -46,6 +46,20 @@ void sweep_place(Place& p, hal::Rng& rng, const hal::Pose2& at = {}) {
   controller::testing::sweep(p.grid, fuser, robot, p.scene, at, at);
 }
 
+// A place swept in a new random room at its centre, and the same room swept again from `at`.
+Place taught_place(const EvidenceGridOptions& o, hal::Rng& rng) {
+  Place p(o);
+  sweep_place(p, rng);
+  return p;
+}
+
+Place revisit(const Place& taught, hal::Rng& rng, const hal::Pose2& at) {
+  Place p(taught.grid.options());
+  p.scene = taught.scene;
+  sweep_place(p, rng, at);
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("branch and bound finds the exact lattice best and runner-up", "[integration]") {
@@ -54,10 +68,8 @@ TEST_CASE("branch and bound finds the exact lattice best and runner-up", "[integ
   EvidenceGridOptions small;
   small.width = small.height = 64;
   for (int trial = 0; trial < 6; ++trial) {
-    Place stored(small), rec(small);
-    sweep_place(stored, rng);
-    rec.scene = stored.scene;
-    sweep_place(rec, rng, {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-3.1, 3.1)});
+    const Place stored = taught_place(small, rng);
+    const Place rec = revisit(stored, rng, {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), rng.uniform(-3.1, 3.1)});
     RotatedGridSet set({72}, 64, 64);
     REQUIRE(set.prepare(rec.grid));
     GlobalSearchOptions o;
@@ -210,11 +222,9 @@ TEST_CASE("a heading prior window searches only its angles, exactly", "[integrat
   EvidenceGridOptions small;
   small.width = small.height = 64;
   for (int trial = 0; trial < 4; ++trial) {
-    Place stored(small), rec(small);
-    sweep_place(stored, rng);
-    rec.scene = stored.scene;
+    const Place stored = taught_place(small, rng);
     const double truth = rng.uniform(-3.1, 3.1);
-    sweep_place(rec, rng, {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), truth});
+    const Place rec = revisit(stored, rng, {rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3), truth});
     RotatedGridSet full({72}, 64, 64), windowed({72}, 64, 64);
     REQUIRE(full.prepare(rec.grid));
     // The 5 deg steps within 30 deg of a centre near the truth (off the lattice: 12 of them),
