@@ -8,7 +8,8 @@
 
 #include "controller/core/options.hpp"
 #include "controller/localization/registration.hpp"
-#include "tests/controller/match_test_scenes.hpp"
+#include "tests/support/match_test_scenes.hpp"
+#include "hal/io/robot_config_file.hpp"
 
 namespace {
 
@@ -27,7 +28,7 @@ std::vector<Case>& cases() {
   static std::vector<Case> all = [] {
     std::vector<Case> v(8);
     hal::Rng rng(77);
-    const hal::RobotConfig robot = hal::default_robot_config();
+    const hal::RobotConfig robot = hal::io::default_robot_config();
     const controller::grid::SensorFuser sweep_fuser({}, robot);
     controller::grid::SensorFuserOptions drive_options;
     drive_options.use_sonar = false;
@@ -103,7 +104,7 @@ BENCHMARK(BM_RegisterSlicedPerTick)->Unit(benchmark::kMillisecond);
 
 // One tick's laser and IR readings fused into a short-term grid.
 void BM_FuseTickIntoShortTermGrid(benchmark::State& state) {
-  const hal::RobotConfig robot = hal::default_robot_config();
+  const hal::RobotConfig robot = hal::io::default_robot_config();
   controller::grid::SensorFuserOptions o;
   o.use_sonar = false;
   const controller::grid::SensorFuser fuser(o, robot);

@@ -15,7 +15,8 @@
 #include "controller/match/hill_climb.hpp"
 #include "controller/match/multi_grid_search.hpp"
 #include "controller/match/reference_score.hpp"
-#include "tests/controller/match_test_scenes.hpp"
+#include "tests/support/match_test_scenes.hpp"
+#include "hal/io/robot_config_file.hpp"
 
 namespace {
 
@@ -32,7 +33,7 @@ namespace testing = controller::testing;
 constexpr int kWindow = 5;
 
 struct World {
-  hal::RobotConfig robot = hal::default_robot_config();
+  hal::RobotConfig robot = hal::io::default_robot_config();
   controller::grid::SensorFuser fuser{{}, robot};
   std::vector<testing::Scene> scenes;
   std::vector<std::unique_ptr<EvidenceGrid>> stored;

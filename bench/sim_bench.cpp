@@ -4,16 +4,17 @@
 
 #include "hal/sim/ray_index.hpp"
 #include "hal/sim/simulator.hpp"
-#include "tests/sim/test_buildings.hpp"
-#include "tests/sim/wanderer.hpp"
+#include "tests/support/test_buildings.hpp"
+#include "tests/support/wanderer.hpp"
+#include "hal/io/robot_config_file.hpp"
 
 using namespace magellan;
-using namespace magellan::sim;
+using namespace magellan::hal::sim;
 
 namespace {
 
 void run_ticks(benchmark::State& state, World world, double cell_m = 0.0) {
-  const hal::RobotConfig robot = hal::default_robot_config();
+  const hal::RobotConfig robot = hal::io::default_robot_config();
   SimConfig cfg = default_sim_config();
   if (cell_m > 0.0) cfg.index_cell_m = cell_m;
   Simulator sim(std::move(world), robot, cfg, 7);

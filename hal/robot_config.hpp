@@ -1,9 +1,10 @@
 // What the robot is: the Nomad 200's geometry, limits and sensor layout. Values come from
-// assets/robot/nomad200.toml (spec-sheet defaults); code holds no robot constants.
+// assets/robot/nomad200.toml (spec-sheet defaults, read by hal/io/robot_config_file.hpp);
+// code holds no robot constants.
 #pragma once
 
+#include <cstdint>
 #include <string>
-#include <string_view>
 
 #include "hal/frames.hpp"
 
@@ -66,11 +67,5 @@ struct RobotConfig {
     return laser.rays <= 1 ? 0.0 : -0.5 * laser.arc_rad + k * laser.arc_rad / (laser.rays - 1);
   }
 };
-
-// Parses a robot configuration (TOML). Throws ConfigError naming file, line and key.
-RobotConfig parse_robot_config(std::string_view toml_text, const std::string& source_name);
-RobotConfig load_robot_config(const std::string& path);
-// The configuration built into the programs (assets/robot/nomad200.toml).
-RobotConfig default_robot_config();
 
 }  // namespace magellan::hal

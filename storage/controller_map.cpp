@@ -6,7 +6,7 @@
 namespace magellan::storage {
 
 namespace cg = controller::grid;
-namespace cc = controller::core;
+namespace cm = controller::map;
 
 GridRecord to_record(const cg::EvidenceGrid& grid, const char* kind, const hal::Pose2& origin) {
   GridRecord r;
@@ -34,31 +34,32 @@ void load_grid(const GridRecord& r, cg::EvidenceGrid& grid, const std::string& w
     for (int x = 0; x < r.width; ++x) grid.set_log_odds(x, y, r.cells[static_cast<std::size_t>(y * r.width + x)]);
 }
 
-MapRecord to_record(const cc::WorldMap& map) {
+MapRecord to_record(const cm::WorldMap& map) {
   MapRecord m;
-  for (int i = 0; i < map.room_count(); ++i) {
-    const cc::Room& room = map.room(i);
+  for (const cm::RoomId i : cm::rooms(map)) {
+    const cm::Room& room = map.room(i);
     m.rooms.push_back(RoomRecord{std::string(room.name.view()), "", to_record(room.grid, "room", {})});
   }
-  for (int i = 0; i < map.place_count(); ++i) {
-    const cc::Place& p = map.place(i);
+  for (const cm::PlaceId i : cm::places(map)) {
+    const cm::Place& p = map.place(i);
     m.places.push_back(PlaceRecord{std::string(p.name.view()), std::string(map.room(p.room).name.view()),
                                    p.pose_in_room, to_record(p.grid, "place", p.pose_in_room)});
   }
-  for (int a = 0; a < map.room_count(); ++a)
-    for (int b = a + 1; b < map.room_count(); ++b)
-      if (const auto t = map.room_transform(a, b))
-        // The controller keeps the map a -> b of coordinates; storage keeps the pose of b's
-        // frame in a's frame, which maps b coordinates into a: the inverse.
-        m.transforms.push_back(RoomTransform{std::string(map.room(a).name.view()),
-                                             std::string(map.room(b).name.view()), t->inverse()});
+  for (const cm::RoomId a : cm::rooms(map))
+    for (const cm::RoomId b : cm::rooms(map))
+      if (a < b)
+        if (const auto t = map.room_transform(a, b))
+          // The controller keeps the map a -> b of coordinates; storage keeps the pose of b's
+          // frame in a's frame, which maps b coordinates into a: the inverse.
+          m.transforms.push_back(RoomTransform{std::string(map.room(a).name.view()),
+                                               std::string(map.room(b).name.view()), t->inverse()});
   return m;
 }
 
-std::vector<LinkRecord> links_of(const cc::WorldMap& map) {
+std::vector<LinkRecord> links_of(const cm::WorldMap& map) {
   std::vector<LinkRecord> out;
-  for (int i = 0; i < map.link_count(); ++i) {
-    const cc::Link& l = map.link(i);
+  for (const cm::LinkId i : cm::links(map)) {
+    const cm::Link& l = map.link(i);
     out.push_back(LinkRecord{std::string(map.place(l.from).name.view()),
                              std::string(map.place(l.to).name.view()), l.confidence, l.successes,
                              l.failures});
@@ -66,29 +67,28 @@ std::vector<LinkRecord> links_of(const cc::WorldMap& map) {
   return out;
 }
 
-void load_map(const MapRecord& m, const std::vector<LinkRecord>& links, cc::WorldMap& map) {
-  const char* why = nullptr;
+void load_map(const MapRecord& m, const std::vector<LinkRecord>& links, cm::WorldMap& map) {
+  cm::Refusal why = cm::Refusal::kNone;
   auto need = [&](bool ok, const std::string& what) {
-    if (!ok) throw std::invalid_argument(what + ": " + (why ? why : "refused"));
+    if (!ok) throw std::invalid_argument(what + ": " + cm::to_string(why));
   };
   for (const RoomRecord& r : m.rooms) {
-    const int i = map.add_room(r.name, &why);
-    need(i >= 0, "room '" + r.name + "'");
+    const cm::RoomId i = map.add_room(r.name, &why);
+    need(i.valid(), "room '" + r.name + "'");
     load_grid(r.grid, map.room(i).grid, "room '" + r.name + "'");
     map.room(i).mapped = map.room(i).grid.count(cg::CellState::kOccupied) > 0;
   }
   for (const PlaceRecord& p : m.places) {
-    const int i = map.add_place(p.name, map.find_room(p.room), p.pose_in_room, &why);
-    need(i >= 0, "place '" + p.name + "'");
+    const cm::PlaceId i = map.add_place(p.name, map.find_room(p.room), p.pose_in_room, &why);
+    need(i.valid(), "place '" + p.name + "'");
     load_grid(p.grid, map.place(i).grid, "place '" + p.name + "'");
-    map.place_grid_changed(i);
   }
   for (const RoomTransform& t : m.transforms)
     need(map.set_room_transform(map.find_room(t.from), map.find_room(t.to), t.from_to.inverse(), &why),
          "transform " + t.from + " -> " + t.to);
   for (const LinkRecord& l : links) {
-    const int i = map.add_link(map.find_place(l.from), map.find_place(l.to), l.confidence, &why);
-    need(i >= 0, "link " + l.from + " -> " + l.to);
+    const cm::LinkId i = map.add_link(map.find_place(l.from), map.find_place(l.to), l.confidence, &why);
+    need(i.valid(), "link " + l.from + " -> " + l.to);
     map.link(i).successes = l.successes;
     map.link(i).failures = l.failures;
   }

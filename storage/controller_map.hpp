@@ -1,9 +1,9 @@
-// Conversion between the controller's taught map (core::WorldMap: grids, places, room
+// Conversion between the controller's taught map (map::WorldMap: grids, places, room
 // transforms, links) and the storage records, so the host can persist what teaching produced
 // and load it back into a new controller before its first tick.
 #pragma once
 
-#include "controller/core/world_map.hpp"
+#include "controller/map/world_map.hpp"
 #include "storage/map_store.hpp"
 #include "storage/records.hpp"
 
@@ -15,12 +15,12 @@ GridRecord to_record(const controller::grid::EvidenceGrid& grid, const char* kin
 // the sizes or resolution differ from the controller's grids.
 void load_grid(const GridRecord& record, controller::grid::EvidenceGrid& grid, const std::string& what);
 
-MapRecord to_record(const controller::core::WorldMap& map);
-std::vector<LinkRecord> links_of(const controller::core::WorldMap& map);
+MapRecord to_record(const controller::map::WorldMap& map);
+std::vector<LinkRecord> links_of(const controller::map::WorldMap& map);
 
 // Loads rooms, places, transforms and links into an empty map. Throws std::invalid_argument
 // naming what does not fit (capacity, grid geometry, unknown names).
 void load_map(const MapRecord& record, const std::vector<LinkRecord>& links,
-              controller::core::WorldMap& map);
+              controller::map::WorldMap& map);
 
 }  // namespace magellan::storage

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "hal/map_server.hpp"
+#include "hal/io/map_server.hpp"
 #include "storage/grid_table.hpp"
 #include "storage/storage_error.hpp"
 
@@ -99,8 +99,8 @@ GridRecord grid_from_map_text(const std::string& yaml_text, const std::string& y
                               const MapImportOptions& options) {
   if (options.occupied_cell <= 0 || options.free_cell >= 0)
     throw std::invalid_argument("map import needs occupied_cell > 0 and free_cell < 0");
-  const hal::MapYaml yaml = hal::parse_map_yaml(yaml_text, yaml_source);
-  const hal::PgmImage image = hal::parse_pgm(pgm_bytes, image_source);
+  const hal::io::MapYaml yaml = hal::io::parse_map_yaml(yaml_text, yaml_source);
+  const hal::io::PgmImage image = hal::io::parse_pgm(pgm_bytes, image_source);
   if (image.width > kMaxGridSide || image.height > kMaxGridSide)
     throw StorageError(image_source, "image of " + std::to_string(image.width) + " x " +
                                          std::to_string(image.height) +
@@ -136,7 +136,7 @@ GridRecord grid_from_map_text(const std::string& yaml_text, const std::string& y
 
 GridRecord import_map_files(const std::string& yaml_path, const MapImportOptions& options) {
   const std::string yaml_text = read_whole(yaml_path);
-  const hal::MapYaml yaml = hal::parse_map_yaml(yaml_text, yaml_path);
+  const hal::io::MapYaml yaml = hal::io::parse_map_yaml(yaml_text, yaml_path);
   const std::filesystem::path image(yaml.image);
   const std::string image_path =
       image.is_absolute() ? image.string()

@@ -38,7 +38,7 @@ std::string map_pgm_bytes(const GridRecord& grid);
 std::string export_map_files(const GridRecord& grid, const std::string& yaml_path,
                              const std::string& comment = "");
 
-// Reads a YAML + PGM pair as a grid. Throws hal::ConfigError (file:line) for a malformed
+// Reads a YAML + PGM pair as a grid. Throws hal::io::ConfigError (file:line) for a malformed
 // pair and StorageError for one that cannot be read.
 GridRecord import_map_files(const std::string& yaml_path, const MapImportOptions& options = {});
 

@@ -4,13 +4,13 @@
 
 #include <string>
 
-#include "controller/core/fixed_string.hpp"
+#include "controller/base/fixed_string.hpp"
 #include "storage/database_file.hpp"
 #include "storage/records.hpp"
 
 namespace magellan::storage {
 
-static_assert(kMaxNameLength == controller::core::Name::kMaxLength,
+static_assert(kMaxNameLength == controller::base::Name::kMaxLength,
               "the schema's name CHECKs must match the controller's inline names");
 
 namespace {

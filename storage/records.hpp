@@ -11,7 +11,7 @@
 
 namespace magellan::storage {
 
-inline constexpr std::size_t kMaxNameLength = 39;  // room and place names; fits core::Name
+inline constexpr std::size_t kMaxNameLength = 39;  // room and place names; fits base::Name
 inline constexpr int kMaxGridSide = 4096;           // cells; larger sides are refused as corrupt
 
 // An evidence grid (DESIGN.md section 5) as stored. Cell (cx, cy) is cells[cy * width + cx];

@@ -1,7 +1,18 @@
-# One Catch2 executable per source area. Every test case carries exactly one of the tags
-# [unit], [integration], [gui] and [slow]; CTest labels follow the tags.
+# One Catch2 executable per source area, its tests mirroring the source tree (tests/hal/sim
+# tests hal/sim). Every test case carries exactly one of the tags [unit], [integration],
+# [gui] and [slow]; CTest labels follow the tags.
 add_library(magellan_test_main OBJECT test_main.cpp)
 target_link_libraries(magellan_test_main PUBLIC Catch2::Catch2)
+
+# magellan_test_support: what tests (and benchmarks) share -- test worlds, the host loop with
+# an event recorder, temporary databases, the allocation counter.
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(magellan_test_support STATIC ${support_sources})
+magellan_include_view(magellan_test_support tests/support)
+target_link_libraries(magellan_test_support PUBLIC magellan_host_sim)
+target_compile_definitions(magellan_test_support PUBLIC
+  MAGELLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MAGELLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 
 function(magellan_test_area name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -10,10 +21,7 @@ function(magellan_test_area name)
   endif()
   set(target test_${name})
   add_executable(${target} ${srcs} $<TARGET_OBJECTS:magellan_test_main>)
-  target_link_libraries(${target} PRIVATE Catch2::Catch2 ${ARGN})
-  target_compile_definitions(${target} PRIVATE
-    MAGELLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MAGELLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_link_libraries(${target} PRIVATE Catch2::Catch2 magellan_test_support ${ARGN})
   foreach(label unit integration gui slow)
     if(label STREQUAL "slow")
       set(spec "[slow]")
@@ -26,13 +34,7 @@ function(magellan_test_area name)
   endforeach()
 endfunction()
 
-magellan_test_area(hal magellan_hal)
-magellan_test_area(sim magellan_sim)
-magellan_test_area(controller magellan_controller magellan_sim)
-if(TARGET magellan_storage)
-  magellan_test_area(storage magellan_storage magellan_sim)
-endif()
-magellan_test_area(app magellan_host)
-if(TARGET magellan_replay)
-  magellan_test_area(replay magellan_replay magellan_controller magellan_sim)
-endif()
+magellan_test_area(hal magellan_sim)
+magellan_test_area(controller magellan_controller)
+magellan_test_area(storage magellan_storage)
+magellan_test_area(host magellan_host_sim)

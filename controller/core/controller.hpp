@@ -1,23 +1,31 @@
-// The MAGELLAN controller (DESIGN.md section 3): a deterministic, fixed-memory state machine
-// advanced by tick() once per control period. Commands enter through a fixed-capacity inbox,
-// events leave through a fixed-capacity outbox; the host drains the outbox after each tick.
+// The MAGELLAN controller: a deterministic, fixed-memory state machine advanced by tick() once
+// per control period. Commands enter through a fixed-capacity inbox, events leave through a
+// fixed-capacity outbox (controller/core/messages.hpp is the contract); the host drains the
+// outbox after each tick.
 //
-// What it does so far: odometry, go-to-pose, sweeps (paper 3.1), teaching room viewpoints and
-// places, place recognition as a job sliced across ticks (paper 2.3), and continuous
-// localization with short-term grids while the robot is idle or driving (paper 2.4).
+// Life cycle: construct (validates the options and reserves every byte the controller will
+// use), optionally load a stored map (load(), before the first tick), then tick. After the
+// first tick the map changes only through commands.
+//
+// What it does so far: odometry, go-to-pose, sweeps (paper 3.1), teaching room viewpoints,
+// places, room transforms and links, place recognition as a job sliced across ticks (paper
+// 2.3), and continuous localization with short-term grids while the robot is idle or driving
+// (paper 2.4).
 #pragma once
 
 #include <cstdint>
+#include <functional>
 
-#include "controller/core/fixed_queue.hpp"
-#include "controller/core/goto_pose.hpp"
+#include "controller/base/fixed_queue.hpp"
 #include "controller/core/messages.hpp"
-#include "controller/core/odometry.hpp"
 #include "controller/core/options.hpp"
-#include "controller/core/sweep.hpp"
-#include "controller/core/world_map.hpp"
 #include "controller/grid/sensor_fuser.hpp"
+#include "controller/grid/sonar_gate.hpp"
 #include "controller/localization/localizer.hpp"
+#include "controller/map/world_map.hpp"
+#include "controller/motion/goto_pose.hpp"
+#include "controller/motion/odometry.hpp"
+#include "controller/motion/sweep.hpp"
 #include "controller/recognition/recognizer.hpp"
 #include "hal/frames.hpp"
 #include "hal/robot_config.hpp"
@@ -36,12 +44,13 @@ enum class SweepPurpose : std::uint8_t { kRoomViewpoint, kPlace, kRecognition };
 struct Snapshot {
   std::uint64_t ticks = 0;
   std::uint64_t timestamp_us = 0;
-  OdometryState odometry;
-  int active_room = -1;              // room whose frame the pose is in (-1: none yet)
+  motion::OdometryState odometry;
+  RoomId active_room;                // room whose frame the pose is in (invalid: none yet)
   Activity activity = Activity::kIdle;
-  MotionMode motion = MotionMode::kIdle;
+  motion::MotionMode motion = motion::MotionMode::kIdle;
   hal::Pose2 goal;
   int sweep_sets_taken = 0;          // progress of the current sweep
+  int sweep_sets_total = 0;          // ... out of this many
   int sweep_ticks = 0;               // ticks the last (or current) sweep took
   int sweep_sonar_readings = 0;      // sonar readings the last sweep held for the laser gate
   int sweep_sonar_dropped = 0;       // ... of which the laser contradicted
@@ -65,6 +74,11 @@ class Controller {
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
 
+  // The load step: `fill` writes a stored map into the empty map (storage::load_map does).
+  // Only before the first tick (std::logic_error after it); place grids are prepared for
+  // matching when fill returns.
+  void load(const std::function<void(map::WorldMap&)>& fill);
+
   // Queues a command for the next tick; false when the inbox is full.
   bool submit(const Command& command);
   // Takes the oldest event; false when there is none.
@@ -76,45 +90,57 @@ class Controller {
   const Snapshot& snapshot() const { return snap_; }
   const ControllerOptions& options() const { return opt_; }
   const hal::RobotConfig& robot() const { return robot_; }
-  // The taught map. Hosts load stored maps through map() before the first tick (it does not
-  // allocate) and read what teaching produced after the events that report it.
-  const WorldMap& map() const { return map_; }
-  WorldMap& map() { return map_; }
-  // The grid the last recognition sweep built (valid after a kRecognized event).
+  // The taught map, read-only: it changes through commands (and load()) only.
+  const map::WorldMap& map() const { return map_; }
+  // The grid the last place or recognition sweep built (valid after its event).
   const grid::EvidenceGrid& recognition_grid() const { return scratch_grid_; }
   const recognition::Recognizer& recognizer() const { return recognizer_; }
   const localization::Localizer& localizer() const { return localizer_; }
-  // Hash of everything that determines future behaviour (pose, executive state, map, queues).
+  // Hash of everything that determines future behaviour: pose and odometry, the executive
+  // (activity, sweep, job progress, pending results), the map, the localizer and the queues.
   std::uint64_t state_hash() const;
 
  private:
-  void handle(const Command& c, hal::CommandFrame& out);
-  void start_sweep(SweepPurpose purpose, int target, const Command& c);
-  void step_sweep(const hal::SensorFrame& frame, Velocities* v);
+  // One handler per command (messages.hpp); each either acts or rejects.
+  void on(const Command& c, const GoToPose& m, hal::CommandFrame& out);
+  void on(const Command& c, const Stop& m, hal::CommandFrame& out);
+  void on(const Command& c, const SetPose& m, hal::CommandFrame& out);
+  void on(const Command& c, const SetRoom& m, hal::CommandFrame& out);
+  void on(const Command& c, const AddRoomViewpoint& m, hal::CommandFrame& out);
+  void on(const Command& c, const TeachPlace& m, hal::CommandFrame& out);
+  void on(const Command& c, const Recognize& m, hal::CommandFrame& out);
+  void on(const Command& c, const SetRoomTransform& m, hal::CommandFrame& out);
+  void on(const Command& c, const AddLink& m, hal::CommandFrame& out);
+  bool sweeping_or_driving() const;
+
+  void start_sweep(SweepPurpose purpose, RoomId target, const Command& c);
+  void step_sweep(const hal::SensorFrame& frame, motion::Velocities* v);
   // The robot in the frame of the grid the current sweep fuses into.
-  grid::TurretPose sweep_pose(const OdometryState& o) const;
+  grid::TurretPose sweep_pose(const motion::OdometryState& o) const;
   void finish_sweep();
-  void step_recognition();
-  // Redefines the encoders to `pose` (its heading on the encoders' resolution); returns the
-  // pose defined.
-  hal::Pose2 define_pose(const hal::Pose2& pose, std::uint32_t id, hal::CommandFrame& out,
-                         EventType type = EventType::kPoseDefined);
+  void step_recognition(hal::CommandFrame& out);
+  void step_motion(const hal::SensorFrame& frame, motion::Velocities* v);
+  // Redefines the encoders to `pose` (its heading on the encoders' resolution) and returns
+  // the pose defined. A definition from outside localization (source given) resets the
+  // short-term grids and is reported; a correction (no source) is not.
+  hal::Pose2 define_pose(const hal::Pose2& pose, hal::CommandFrame& out);
+  void report_definition(const hal::Pose2& pose, std::uint32_t id, PoseSource source);
   void step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out);
   void learn_translation_scale(const hal::Pose2& before, const hal::Pose2& after);
-  void reject(const Command& c, const char* why);
-  void emit(const Event& e);
-  Event event(EventType type, std::uint32_t command_id) const;
+  void reject(const Command& c, RejectReason why);
+  void reject(const Command& c, map::Refusal why);
+  void emit(std::uint32_t command_id, Severity severity, const EventBody& body);
 
   hal::RobotConfig robot_;
   ControllerOptions opt_;
-  FixedQueue<Command> inbox_;
-  FixedQueue<Event> outbox_;
-  Odometry odometry_;
-  GoToPose motion_;
-  Sweep sweep_;
+  base::FixedQueue<Command> inbox_;
+  base::FixedQueue<Event> outbox_;
+  motion::Odometry odometry_;
+  motion::GoToPose motion_;
+  motion::Sweep sweep_;
   grid::SensorFuser fuser_;
   grid::SonarGate sonar_gate_;  // a sweep's sonar readings, held until its laser sets are in
-  WorldMap map_;
+  map::WorldMap map_;
   grid::EvidenceGrid scratch_grid_;  // place being taught, or the recognition grid
   recognition::Recognizer recognizer_;
   localization::Localizer localizer_;
@@ -126,7 +152,7 @@ class Controller {
   std::uint32_t goal_command_id_ = 0;
   SweepPurpose sweep_purpose_ = SweepPurpose::kRecognition;
   Command sweep_command_;           // the command the sweep serves
-  int sweep_target_ = -1;           // room index for viewpoints
+  RoomId sweep_target_;             // room for viewpoints
   hal::Pose2 sweep_frame_;          // grid frame of a place / recognition sweep (odometry)
   bool pending_apply_ = false;      // a recognition result to adopt as the pose
   hal::Pose2 applied_pose_;

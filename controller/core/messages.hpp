@@ -1,66 +1,245 @@
-// What enters the controller (commands, through the inbox) and what leaves it (events,
-// through the outbox). Plain data with inline names: no allocation when queued.
+// The controller's public contract: what enters it (commands, through the inbox) and what
+// leaves it (events, through the outbox). Hosts, the console and replay speak only these.
+//
+// Every message is plain, fixed-size data (names inline, no pointers, no allocation), so it
+// moves through the fixed queues in a tick, can be recorded byte for byte, and means the
+// same to every reader. A command is a small struct of its own wrapped with its id; each
+// event is a struct of its own with a severity, wrapped with when it happened and where the
+// robot believed it was. The builders in `command::` are the usual way to make commands.
+//
+// Order of operations in a tick: the inbox is drained first, each command handled in turn
+// (a refused one answers with CommandRejected carrying its id), then the running activity
+// steps; every event of the tick is in the outbox when tick() returns.
 #pragma once
 
 #include <cstdint>
+#include <variant>
 
-#include "controller/core/fixed_string.hpp"
+#include "controller/base/fixed_string.hpp"
+#include "controller/base/ids.hpp"
+#include "controller/localization/registration.hpp"
+#include "controller/recognition/recognizer.hpp"
 #include "hal/geometry.hpp"
 
 namespace magellan::controller::core {
 
-enum class CommandType : std::uint8_t {
-  kGoToPose,          // drive to pose (room frame); heading used when use_heading
-  kStop,              // stop and drop the current motion goal or sweep
-  kSetPose,           // the pose is now `pose` in room `name` (an operator's word)
-  kAddRoomViewpoint,  // sweep here and fuse into room `name`'s grid (paper 3.1)
-  kTeachPlace,        // sweep here into a new place grid `name` of room `room`
-  kRecognize,         // sweep here and recognize the place (paper 2.3)
-  kSetRoom,           // make room `name` active, pose transformed into its frame
+using base::Name;
+using base::PlaceId;
+using base::RoomId;
+
+// ---------------------------------------------------------------------------------------
+// Commands
+// ---------------------------------------------------------------------------------------
+
+// Drive to `pose` (room frame); turn to pose.theta on arrival when use_heading.
+struct GoToPose {
+  hal::Pose2 pose;
+  bool use_heading = false;
 };
+// Stop driving and drop a sweep in progress.
+struct Stop {};
+// The pose is now `pose`, in room `room`'s frame (an operator's word). An empty room keeps the
+// active one; a room not known yet is added.
+struct SetPose {
+  hal::Pose2 pose;
+  Name room;
+};
+// Make `room` active; the pose is transformed into its frame (a room change).
+struct SetRoom {
+  Name room;
+};
+// Sweep here and fuse into room `room`'s grid (paper 3.1); the room is added when new.
+struct AddRoomViewpoint {
+  Name room;
+};
+// Sweep here into a new place grid `place` of room `room` (paper 3.1).
+struct TeachPlace {
+  Name place;
+  Name room;
+};
+// Sweep here and recognize the place (paper 2.3). With use_heading_prior the heading is
+// known: the recognition grid is expected turned by heading_prior_rad from the place grids
+// (the paper's matcher starts there, the fast one searches only near it). With apply, a
+// recognized answer becomes the pose and its room the active room.
+struct Recognize {
+  bool use_heading_prior = false;
+  double heading_prior_rad = 0.0;
+  bool apply = false;
+};
+// The rigid transform taking coordinates in room `from`'s frame to room `to`'s frame, as
+// measured at teaching time (both rooms known).
+struct SetRoomTransform {
+  Name from;
+  Name to;
+  hal::Pose2 from_to;
+};
+// A directed link of the place network from place `from` to place `to` (both taught), with
+// its confidence in (0, 1]; an existing link takes the new confidence.
+struct AddLink {
+  Name from;
+  Name to;
+  double confidence = 0.5;
+};
+
+using CommandBody = std::variant<GoToPose, Stop, SetPose, SetRoom, AddRoomViewpoint, TeachPlace,
+                                 Recognize, SetRoomTransform, AddLink>;
+
+// The kinds of command, in the order of CommandBody's alternatives.
+enum class CommandType : std::uint8_t {
+  kGoToPose, kStop, kSetPose, kSetRoom, kAddRoomViewpoint, kTeachPlace, kRecognize,
+  kSetRoomTransform, kAddLink,
+};
+const char* to_string(CommandType t);
 
 struct Command {
-  CommandType type = CommandType::kStop;
-  hal::Pose2 pose;           // kGoToPose target / kSetPose value (m, rad; room frame)
-  bool use_heading = false;  // kGoToPose: also turn to pose.theta on arrival;
-                             // kRecognize: heading_prior_rad is known (the paper matcher
-                             // starts there, the fast one searches only near it)
-  double heading_prior_rad = 0.0;  // kRecognize: expected rotation relative to place grids
-  bool apply = false;        // kRecognize: on success, adopt the pose and its room
-  std::uint32_t id = 0;      // echoed in the events this command causes
-  Name name;                 // room (kSetPose, kAddRoomViewpoint, kSetRoom) or place name
-  Name room;                 // kTeachPlace: the place's room
+  std::uint32_t id = 0;  // echoed in every event this command causes (0: none)
+  CommandBody body;
+
+  CommandType type() const { return static_cast<CommandType>(body.index()); }
+  template <typename T>
+  const T* get() const { return std::get_if<T>(&body); }
 };
 
-enum class EventType : std::uint8_t {
-  kGoalReached,      // a kGoToPose finished within tolerance
-  kGoalFailed,       // a kGoToPose gave up (value 0: time-out, 1: blocked)
-  kBumped,           // a bumper was pressed; the robot backed off
-  kPoseDefined,      // encoders were redefined (kSetPose, recognition, a correction)
-  kViewpointAdded,   // a sweep was fused into room `room`'s grid
-  kPlaceTaught,      // place `place` has its grid and pose
-  kRecognized,       // a recognition finished: status, place, pose, score, margin
-  kRoomChanged,      // room `room` is now active
-  kSweepFailed,      // the turret did not complete a sweep
-  kCommandRejected,  // a command was malformed or could not be taken (name says why)
-  kPoseCorrected,    // continuous localization redefined the encoders: pose is the corrected
-                     // pose, value the correction at the robot (m), score / margin its match
-  kRegistrationRejected,  // a mature short-term grid gave no correction: status is the
-                          // localization::RegistrationStatus, name says which, score / margin
+namespace command {
+Command go_to(const hal::Pose2& pose, bool use_heading = false, std::uint32_t id = 0);
+Command stop(std::uint32_t id = 0);
+Command set_pose(const hal::Pose2& pose, std::string_view room = {}, std::uint32_t id = 0);
+Command set_room(std::string_view room, std::uint32_t id = 0);
+Command add_room_viewpoint(std::string_view room, std::uint32_t id = 0);
+Command teach_place(std::string_view place, std::string_view room, std::uint32_t id = 0);
+// Recognition over 360 deg (no prior).
+Command recognize(bool apply = false, std::uint32_t id = 0);
+// Recognition with the heading known (paper 2.3, footnote 3).
+Command recognize_with_heading(double heading_prior_rad, bool apply = false, std::uint32_t id = 0);
+Command set_room_transform(std::string_view from, std::string_view to, const hal::Pose2& from_to,
+                           std::uint32_t id = 0);
+Command add_link(std::string_view from, std::string_view to, double confidence, std::uint32_t id = 0);
+}  // namespace command
+
+// ---------------------------------------------------------------------------------------
+// Events
+// ---------------------------------------------------------------------------------------
+
+enum class Severity : std::uint8_t {
+  kInfo = 0,     // progress and results
+  kWarning = 1,  // something did not work out; the controller carries on
+  kError = 2,    // a command could not be carried out
 };
+const char* to_string(Severity s);
+
+// Why a command was refused.
+enum class RejectReason : std::uint8_t {
+  kBusy,              // a sweep, a recognition or a drive is in progress
+  kNotFinite,         // a pose that is not finite
+  kNameMissing,       // a required name is empty
+  kNameTooLong,       // a name longer than Name::kMaxLength
+  kNameTaken,         // a place of that name exists
+  kUnknownRoom,
+  kUnknownPlace,
+  kNoTransform,       // no transform between the active room and the one asked for
+  kSameRoom,          // a transform from a room to itself
+  kSamePlace,         // a link from a place to itself
+  kBadConfidence,     // a link confidence outside (0, 1]
+  kRoomCapacity,      // more rooms than the controller reserved (max_rooms)
+  kPlaceCapacity,     // more places than max_places
+  kLinkCapacity,      // more links than max_links
+  kTransformCapacity, // more room transforms than the rooms allow
+};
+const char* to_string(RejectReason r);
+
+// A GoToPose finished within tolerance.
+struct GoalReached {};
+enum class GoalFailure : std::uint8_t { kTimedOut, kBlocked };
+// A GoToPose gave up: out of time, or out of bumps.
+struct GoalFailed {
+  GoalFailure reason = GoalFailure::kTimedOut;
+};
+// A bumper was pressed; the robot backs off.
+struct Bumped {};
+// Who redefined the encoders.
+enum class PoseSource : std::uint8_t { kOperator, kRecognition, kRoomChange };
+// The encoders were redefined to `pose` (room frame) from outside localization.
+struct PoseDefined {
+  hal::Pose2 pose;
+  PoseSource source = PoseSource::kOperator;
+};
+// A sweep was fused into room `room`'s grid.
+struct ViewpointAdded {
+  RoomId room;
+};
+// Place `place` has its grid and its pose in room `room`'s frame.
+struct PlaceTaught {
+  PlaceId place;
+  RoomId room;
+  hal::Pose2 pose;
+  Name name;
+};
+// A recognition finished. `result` is the recognizer's answer; `pose` the robot's pose now
+// in the answered place's room frame; `place_name` that place's name (empty for none).
+struct Recognized {
+  recognition::RecognitionResult result;
+  hal::Pose2 pose;
+  Name place_name;
+};
+// Room `room` is now active.
+struct RoomChanged {
+  RoomId room;
+};
+// The turret did not complete a sweep.
+struct SweepFailed {};
+// A command was refused; nothing of it was carried out.
+struct CommandRejected {
+  CommandType command = CommandType::kStop;
+  RejectReason reason = RejectReason::kBusy;
+};
+// Continuous localization redefined the encoders: `before` and `after` are the pose by
+// odometry and the corrected pose, `correction_m` the translation at the robot.
+struct PoseCorrected {
+  hal::Pose2 before;
+  hal::Pose2 after;
+  double correction_m = 0.0;
+  localization::RegistrationResult registration;
+};
+// A mature short-term grid gave no correction (registration.status says why).
+struct RegistrationRejected {
+  localization::RegistrationResult registration;
+};
+// The map gained (or changed) the transform between two rooms.
+struct RoomTransformSet {
+  RoomId from;
+  RoomId to;
+};
+// The map gained (or changed) a link.
+struct LinkAdded {
+  base::LinkId link;
+  PlaceId from;
+  PlaceId to;
+  double confidence = 0.0;
+};
+
+using EventBody = std::variant<GoalReached, GoalFailed, Bumped, PoseDefined, ViewpointAdded,
+                               PlaceTaught, Recognized, RoomChanged, SweepFailed, CommandRejected,
+                               PoseCorrected, RegistrationRejected, RoomTransformSet, LinkAdded>;
+
+// The kinds of event, in the order of EventBody's alternatives.
+enum class EventType : std::uint8_t {
+  kGoalReached, kGoalFailed, kBumped, kPoseDefined, kViewpointAdded, kPlaceTaught, kRecognized,
+  kRoomChanged, kSweepFailed, kCommandRejected, kPoseCorrected, kRegistrationRejected,
+  kRoomTransformSet, kLinkAdded,
+};
+const char* to_string(EventType t);
 
 struct Event {
-  EventType type = EventType::kGoalReached;
-  std::uint64_t timestamp_us = 0;
-  std::uint32_t command_id = 0;
-  hal::Pose2 pose;   // the pose the event refers to (room frame)
-  int room = -1;     // room index, where the event concerns one
-  int place = -1;    // place index, where the event concerns one
-  int status = 0;    // kRecognized: recognition::RecognitionStatus
-  int score = 0;     // kRecognized: best score (cells)
-  int margin = 0;    // kRecognized: lead over the runner-up (cells)
-  double value = 0;  // event-specific figure
-  Name name;         // what the event names (a reason for kCommandRejected)
+  std::uint64_t timestamp_us = 0;  // the sensor frame's time of the tick that emitted it
+  std::uint32_t command_id = 0;    // the command it answers (0: none)
+  Severity severity = Severity::kInfo;
+  RoomId room;                     // the active room when it was emitted
+  hal::Pose2 pose;                 // the pose estimate then (that room's frame)
+  EventBody body;
+
+  EventType type() const { return static_cast<EventType>(body.index()); }
+  template <typename T>
+  const T* get() const { return std::get_if<T>(&body); }
 };
 
 }  // namespace magellan::controller::core

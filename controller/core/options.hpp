@@ -1,11 +1,11 @@
 // The controller's options: every capacity it reserves at construction and the parameters of
-// its skeleton behaviour. Validated before anything is allocated (DESIGN.md section 3).
+// its skeleton behaviour. Validated before anything is allocated (docs/architecture.md).
 #pragma once
 
 #include <cstdint>
 
-#include "controller/core/goto_pose.hpp"
-#include "controller/core/sweep.hpp"
+#include "controller/motion/goto_pose.hpp"
+#include "controller/motion/sweep.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/localization/localizer.hpp"
@@ -13,8 +13,16 @@
 
 namespace magellan::controller::core {
 
+// Hard limits of the capacities: what the fixed-size indices and the validation allow. The
+// capacities themselves are sized by the host from what it loads (a world or a stored map),
+// and everything is reserved before the first tick.
+inline constexpr int kMaxRooms = 64;
+inline constexpr int kMaxPlaces = 4096;
+inline constexpr int kMaxLinks = 65536;
+
 struct ControllerOptions {
-  // Capacities (fixed at construction).
+  // Capacities, reserved at construction. The defaults fit the built-in worlds; hosts size
+  // them from the world or map they load (host::capacities_for).
   int max_rooms = 8;             // rooms with a room grid
   int max_places = 32;           // places with a place grid
   int max_links = 128;           // directed links in the place network
@@ -27,16 +35,16 @@ struct ControllerOptions {
   grid::EvidenceGridOptions grid;
   grid::SensorFuserOptions fusion;          // sensor models
   grid::SonarGateOptions sonar_gate;        // sweeps: sonar ranges the laser contradicts dropped
-  SweepOptions sweep;                       // turret sweep at viewpoints and places
+  motion::SweepOptions sweep;               // turret sweep at viewpoints and places
   recognition::RecognizerOptions recognition;
   // Work units (match evaluations, rotated copies) a job may spend in one tick.
   std::int64_t job_budget_per_tick = 60000;
-  MotionOptions motion;
+  motion::MotionOptions motion;
   // Continuous localization: short-term grids, registration, map adaptation (paper 2.4).
   localization::LocalizerOptions localization;
-
-  // Throws std::invalid_argument naming the first field out of range and its limits.
-  void validate() const;
 };
+
+// Limits of every field (base::OptionCheck); the controller's constructor validates.
+void check(const ControllerOptions& o, const base::OptionCheck& c);
 
 }  // namespace magellan::controller::core

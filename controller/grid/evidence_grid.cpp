@@ -19,22 +19,19 @@ double probability_from_log_odds(int log_odds) {
   return 1.0 / (1.0 + std::exp(-static_cast<double>(log_odds) / kLogOddsUnitsPerNat));
 }
 
-const char* validate(const EvidenceGridOptions& o) {
+void check(const EvidenceGridOptions& o, const base::OptionCheck& c) {
   constexpr int kMaxSide = 4096;  // keeps cell indices and scores far inside int
-  if (o.width < 2 || o.height < 2 || o.width > kMaxSide || o.height > kMaxSide)
-    return "grid width and height must be in [2, 4096] cells";
-  if (!(o.resolution_m > 0.0) || !std::isfinite(o.resolution_m))
-    return "grid resolution_m must be a positive number";
+  c.range("width", o.width, 2, kMaxSide);
+  c.range("height", o.height, 2, kMaxSide);
+  c.range("resolution_m", o.resolution_m, 1e-6, 1e3);
   constexpr int lo = std::numeric_limits<std::int16_t>::min();
   constexpr int hi = std::numeric_limits<std::int16_t>::max();
-  if (o.min_log_odds < lo || o.max_log_odds > hi) return "grid log-odds clamps must fit in int16";
-  if (!(o.min_log_odds < o.prior_log_odds && o.prior_log_odds < o.max_log_odds))
-    return "grid clamps must satisfy min_log_odds < prior_log_odds < max_log_odds";
-  return nullptr;
+  c.range("min_log_odds", o.min_log_odds, lo, o.prior_log_odds - 1);
+  c.range("max_log_odds", o.max_log_odds, o.prior_log_odds + 1, hi);
 }
 
 EvidenceGrid::EvidenceGrid(const EvidenceGridOptions& options) : options_(options) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  base::validate(options_, "grid option");
   cells_.assign(static_cast<std::size_t>(options_.width) * options_.height,
                 static_cast<std::int16_t>(options_.prior_log_odds));
 }

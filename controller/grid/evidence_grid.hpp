@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
 #include "hal/geometry.hpp"
 
 namespace magellan::controller::grid {
@@ -45,8 +46,8 @@ struct EvidenceGridOptions {
   int max_log_odds = 350;
 };
 
-// Returns nullptr when the options are usable, else a sentence saying what is wrong.
-const char* validate(const EvidenceGridOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const EvidenceGridOptions& o, const base::OptionCheck& c);
 
 class EvidenceGrid {
  public:

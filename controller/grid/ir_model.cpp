@@ -9,15 +9,14 @@
 
 namespace magellan::controller::grid {
 
-const char* validate(const IrModelOptions& o) {
-  if (o.occupied_log_odds <= 0) return "ir occupied_log_odds must be positive";
-  if (o.free_log_odds >= 0) return "ir free_log_odds must be negative";
-  return nullptr;
+void check(const IrModelOptions& o, const base::OptionCheck& c) {
+  c.require(o.occupied_log_odds > 0, "occupied_log_odds", "must be positive");
+  c.require(o.free_log_odds < 0, "free_log_odds", "must be negative");
 }
 
 IrModel::IrModel(const IrModelOptions& options, const hal::IrConfig& ir)
     : options_(options), ir_(ir) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  base::validate(options_, "ir model option");
   if (!(ir_.max_range_m > 0.0) || !(ir_.beam_rad >= 0.0))
     throw std::invalid_argument("ir max range must be positive and beam width >= 0");
 }

@@ -5,6 +5,7 @@
 // means nothing was nearer, so the whole beam is free.
 #pragma once
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "hal/robot_config.hpp"
 
@@ -20,7 +21,8 @@ struct IrModelOptions {
   bool clear_on_no_echo = true;
 };
 
-const char* validate(const IrModelOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const IrModelOptions& o, const base::OptionCheck& c);
 
 class IrModel {
  public:

@@ -9,16 +9,15 @@
 
 namespace magellan::controller::grid {
 
-const char* validate(const LaserModelOptions& o) {
-  if (o.occupied_log_odds <= 0) return "laser occupied_log_odds must be positive";
-  if (o.free_log_odds >= 0) return "laser free_log_odds must be negative";
-  if (!(o.no_return_free_range_m >= 0.0)) return "laser no_return_free_range_m must be >= 0";
-  return nullptr;
+void check(const LaserModelOptions& o, const base::OptionCheck& c) {
+  c.require(o.occupied_log_odds > 0, "occupied_log_odds", "must be positive");
+  c.require(o.free_log_odds < 0, "free_log_odds", "must be negative");
+  c.range("no_return_free_range_m", o.no_return_free_range_m, 0.0, 1e3);
 }
 
 LaserModel::LaserModel(const LaserModelOptions& options, const hal::LaserConfig& laser)
     : options_(options), laser_(laser) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  base::validate(options_, "laser model option");
   if (!(laser_.max_range_m > 0.0)) throw std::invalid_argument("laser max range must be positive");
 }
 

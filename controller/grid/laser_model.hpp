@@ -4,6 +4,7 @@
 // glancing surface may have swallowed the beam).
 #pragma once
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "hal/robot_config.hpp"
 
@@ -18,7 +19,8 @@ struct LaserModelOptions {
   double no_return_free_range_m = 4.0;
 };
 
-const char* validate(const LaserModelOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const LaserModelOptions& o, const base::OptionCheck& c);
 
 class LaserModel {
  public:

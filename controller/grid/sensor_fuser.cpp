@@ -5,6 +5,12 @@
 
 namespace magellan::controller::grid {
 
+void check(const SensorFuserOptions& o, const base::OptionCheck& c) {
+  c.nested("sonar", o.sonar);
+  c.nested("ir", o.ir);
+  c.nested("laser", o.laser);
+}
+
 SensorFuser::SensorFuser(const SensorFuserOptions& options, const hal::RobotConfig& robot)
     : options_(options),
       sonar_config_(robot.sonar),

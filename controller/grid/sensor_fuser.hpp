@@ -23,6 +23,9 @@ struct SensorFuserOptions {
   LaserModelOptions laser;
 };
 
+// Limits of every field (base::OptionCheck).
+void check(const SensorFuserOptions& o, const base::OptionCheck& c);
+
 // Where the robot is in the grid frame when the frame's readings were taken. The turret
 // heading is explicit because sonar, IR and laser are on the turret, which turns independently
 // of the base.

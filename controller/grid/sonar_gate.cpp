@@ -1,4 +1,5 @@
 // Laser-gated sonar for sweeps (see sonar_gate.hpp).
+#include "hal/rng.hpp"
 #include "controller/grid/sonar_gate.hpp"
 
 #include <algorithm>
@@ -11,13 +12,12 @@ namespace {
 constexpr float kNone = std::numeric_limits<float>::infinity();
 }  // namespace
 
-const char* validate(const SonarGateOptions& o) {
-  if (!(o.tolerance_m >= 0.0 && o.tolerance_m <= 10.0)) return "sonar gate tolerance must be in [0, 10] m";
-  return nullptr;
+void check(const SonarGateOptions& o, const base::OptionCheck& c) {
+  c.range("tolerance_m", o.tolerance_m, 0.0, 10.0);
 }
 
 SonarGate::SonarGate(const SonarGateOptions& options, int capacity) : options_(options) {
-  if (const char* e = validate(options_)) throw std::invalid_argument(e);
+  base::validate(options_, "sonar gate option");
   if (capacity < 0) throw std::invalid_argument("sonar gate capacity must be >= 0");
   held_.resize(static_cast<std::size_t>(capacity));
   nearest_.fill(kNone);
@@ -76,6 +76,22 @@ SonarGateCounts SonarGate::fuse(EvidenceGrid& grid, const SonarModel& model) {
   }
   count_ = 0;
   return n;
+}
+
+}  // namespace magellan::controller::grid
+
+namespace magellan::controller::grid {
+
+std::uint64_t SonarGate::state_hash() const {
+  hal::Fnv1a h;
+  h.add(centre_);
+  h.add(count_);
+  for (int i = 0; i < count_; ++i) {
+    h.add(held_[static_cast<std::size_t>(i)].sensor);
+    h.add(held_[static_cast<std::size_t>(i)].range_m);
+  }
+  h.add_bytes(nearest_.data(), sizeof(float) * nearest_.size());
+  return h.value();
 }
 
 }  // namespace magellan::controller::grid

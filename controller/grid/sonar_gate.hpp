@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sonar_model.hpp"
 #include "hal/geometry.hpp"
@@ -29,7 +30,8 @@ struct SonarGateOptions {
   double tolerance_m = 0.3;
 };
 
-const char* validate(const SonarGateOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const SonarGateOptions& o, const base::OptionCheck& c);
 
 struct SonarGateCounts {
   int fused = 0;    // readings fused
@@ -58,6 +60,8 @@ class SonarGate {
   // Whether the reading would pass (exposed for tests).
   bool passes(const hal::Pose2& sensor, double range_m, double half_cone_rad) const;
   int held() const { return count_; }
+  // Hash of the held readings and laser returns of the sweep in progress.
+  std::uint64_t state_hash() const;
 
  private:
   struct Reading {

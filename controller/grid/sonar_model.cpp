@@ -7,21 +7,18 @@
 
 namespace magellan::controller::grid {
 
-const char* validate(const SonarModelOptions& o) {
-  if (o.occupied_log_odds <= 0) return "sonar occupied_log_odds must be positive";
-  if (o.free_log_odds >= 0) return "sonar free_log_odds must be negative";
-  if (!(o.arc_thickness_m > 0.0)) return "sonar arc_thickness_m must be positive";
-  if (!(o.range_falloff >= 0.0 && o.range_falloff < 1.0))
-    return "sonar range_falloff must be in [0, 1)";
-  if (!(o.no_echo_free_range_m >= 0.0)) return "sonar no_echo_free_range_m must be >= 0";
-  if (!(o.no_echo_free_scale > 0.0 && o.no_echo_free_scale <= 1.0))
-    return "sonar no_echo_free_scale must be in (0, 1]";
-  return nullptr;
+void check(const SonarModelOptions& o, const base::OptionCheck& c) {
+  c.require(o.occupied_log_odds > 0, "occupied_log_odds", "must be positive");
+  c.require(o.free_log_odds < 0, "free_log_odds", "must be negative");
+  c.require(o.arc_thickness_m > 0.0 && std::isfinite(o.arc_thickness_m), "arc_thickness_m", "must be positive");
+  c.require(o.range_falloff >= 0.0 && o.range_falloff < 1.0, "range_falloff", "must be in [0, 1)");
+  c.range("no_echo_free_range_m", o.no_echo_free_range_m, 0.0, 1e3);
+  c.require(o.no_echo_free_scale > 0.0 && o.no_echo_free_scale <= 1.0, "no_echo_free_scale", "must be in (0, 1]");
 }
 
 SonarModel::SonarModel(const SonarModelOptions& options, const hal::SonarConfig& sonar)
     : options_(options), sonar_(sonar) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  base::validate(options_, "sonar model option");
   if (!(sonar_.cone_rad > 0.0 && sonar_.cone_rad < hal::kPi) || !(sonar_.max_range_m > 0.0))
     throw std::invalid_argument("sonar cone must be in (0, 180) deg and max range positive");
   half_cone_ = 0.5 * sonar_.cone_rad;

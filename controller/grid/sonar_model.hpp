@@ -6,6 +6,7 @@
 
 #include <array>
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "hal/robot_config.hpp"
 
@@ -29,7 +30,8 @@ struct SonarModelOptions {
   double no_echo_free_scale = 0.5;
 };
 
-const char* validate(const SonarModelOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const SonarModelOptions& o, const base::OptionCheck& c);
 
 class SonarModel {
  public:

@@ -8,28 +8,23 @@
 
 namespace magellan::controller::localization {
 
-const char* validate(const LocalizerOptions& o) {
-  if (!(o.translation_gain > 0.0 && o.translation_gain <= 1.0) ||
-      !(o.rotation_gain > 0.0 && o.rotation_gain <= 1.0))
-    return "localizer gains must be in (0, 1]";
-  if (!(std::abs(o.turret_scan_radps) < 10.0))
-    return "localizer |turret_scan_radps| must be below 10";
-  if (o.min_free_evidence < 0 || o.min_occupied_evidence < 0)
-    return "localizer evidence thresholds must be >= 0";
-  if (!(o.scale_gain >= 0.0 && o.scale_gain <= 1.0)) return "localizer scale_gain must be in [0, 1]";
-  if (!(o.max_scale_error >= 0.0 && o.max_scale_error < 0.5))
-    return "localizer max_scale_error must be in [0, 0.5)";
-  if (o.recovery_after < 0) return "localizer recovery_after must be >= 0";
-  if (!(o.maturity_m > 0.05 && o.maturity_m < 100.0))
-    return "localizer maturity_m must be in (0.05, 100)";
-  if (const char* e = validate(o.registration)) return e;
-  if (const char* e = validate(o.adaptation)) return e;
-  return nullptr;
+void check(const LocalizerOptions& o, const base::OptionCheck& c) {
+  c.require(o.translation_gain > 0.0 && o.translation_gain <= 1.0, "translation_gain", "must be in (0, 1]");
+  c.require(o.rotation_gain > 0.0 && o.rotation_gain <= 1.0, "rotation_gain", "must be in (0, 1]");
+  c.require(std::abs(o.turret_scan_radps) < 10.0, "turret_scan_radps", "must be below 10 in magnitude");
+  c.range("min_free_evidence", o.min_free_evidence, 0, 1 << 15);
+  c.range("min_occupied_evidence", o.min_occupied_evidence, 0, 1 << 15);
+  c.range("scale_gain", o.scale_gain, 0.0, 1.0);
+  c.require(o.max_scale_error >= 0.0 && o.max_scale_error < 0.5, "max_scale_error", "must be in [0, 0.5)");
+  c.range("recovery_after", o.recovery_after, 0, 1 << 20);
+  c.require(o.maturity_m > 0.05 && o.maturity_m < 100.0, "maturity_m", "must be in (0.05, 100)");
+  c.nested("registration", o.registration);
+  c.nested("adaptation", o.adaptation);
 }
 
 namespace {
 const LocalizerOptions& checked(const LocalizerOptions& o) {
-  if (const char* e = validate(o)) throw std::invalid_argument(e);
+  base::validate(o, "localizer option");
   return o;
 }
 }  // namespace
@@ -71,7 +66,7 @@ void Localizer::threshold(grid::EvidenceGrid& g) const {
     }
 }
 
-void Localizer::fuse(const core::OdometryState& odo, const hal::SensorFrame& frame) {
+void Localizer::fuse(const motion::OdometryState& odo, const hal::SensorFrame& frame) {
   if (!options_.enabled) return;
   const double stagger = options_.maturity_m / static_cast<double>(slots_.size());
   if (!scheduled_) {

@@ -11,7 +11,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "controller/core/odometry.hpp"
+#include "controller/base/option_check.hpp"
+#include "controller/motion/odometry.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/localization/map_adapter.hpp"
@@ -71,7 +72,8 @@ struct LocalizerOptions {
   MapAdaptationOptions adaptation;
 };
 
-const char* validate(const LocalizerOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const LocalizerOptions& o, const base::OptionCheck& c);
 
 struct LocalizerStats {
   std::uint64_t grids_started = 0;
@@ -101,7 +103,7 @@ class Localizer {
   void reset();
   // One tick's readings at the odometry pose: starts grids on the staggered schedule, fuses
   // into each live grid, queues grids that matured for registration.
-  void fuse(const core::OdometryState& odo, const hal::SensorFrame& frame);
+  void fuse(const motion::OdometryState& odo, const hal::SensorFrame& frame);
   // Advances a registration against `room` (the active room grid) by at most work_budget
   // work units. Returns true when one finished in this call; last() holds it. With adaptation
   // on, an accepted grid has been fused into `room` when this returns.

@@ -8,17 +8,15 @@
 
 namespace magellan::controller::localization {
 
-const char* validate(const MapAdaptationOptions& o) {
-  if (!(o.weight > 0.0 && o.weight <= 1.0)) return "map adaptation weight must be in (0, 1]";
-  if (o.max_step < 1) return "map adaptation max_step must be >= 1";
-  if (o.min_evidence < 1) return "map adaptation min_evidence must be >= 1";
-  if (o.edge_cells < 1 || o.edge_cells > 8) return "map adaptation edge_cells must be in [1, 8]";
-  if (!(o.max_correction_m >= 0.0)) return "adaptation max_correction_m must be >= 0";
-  if (!(o.max_correction_rad >= 0.0)) return "adaptation max_correction_rad must be >= 0";
-  if (o.persist_passes < 1 || o.persist_passes > 255)
-    return "adaptation persist_passes must be in [1, 255]";
-  if (!(o.vote_spacing_m >= 0.0)) return "adaptation vote_spacing_m must be >= 0";
-  return nullptr;
+void check(const MapAdaptationOptions& o, const base::OptionCheck& c) {
+  c.require(o.weight > 0.0 && o.weight <= 1.0, "weight", "must be in (0, 1]");
+  c.range("max_step", o.max_step, 1, 1 << 15);
+  c.range("min_evidence", o.min_evidence, 1, 1 << 15);
+  c.range("edge_cells", o.edge_cells, 1, 8);
+  c.range("max_correction_m", o.max_correction_m, 0.0, 1e3);
+  c.range("max_correction_rad", o.max_correction_rad, 0.0, 2.0 * hal::kPi);
+  c.range("persist_passes", o.persist_passes, 1, 255);
+  c.range("vote_spacing_m", o.vote_spacing_m, 0.0, 1e3);
 }
 
 namespace {

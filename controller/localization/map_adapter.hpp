@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/match/match_types.hpp"
 
@@ -65,7 +66,8 @@ class AdaptationMemory {
   std::vector<float> last_vote_m_;
 };
 
-const char* validate(const MapAdaptationOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const MapAdaptationOptions& o, const base::OptionCheck& c);
 
 // Fuses `short_term` into `room` under t (the registration's transform: short-term frame into
 // room cells, rad), through the same cell mapping as matching. With `memory` (sized for room),

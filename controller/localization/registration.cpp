@@ -11,25 +11,20 @@
 
 namespace magellan::controller::localization {
 
-const char* validate(const RegistrationOptions& o) {
-  if (const char* e = match::validate(o.climb)) return e;
-  if (const char* e = match::validate(o.recovery_climb)) return e;
-  if (o.centre_steps < 0 || o.centre_steps > 64) return "registration centre_steps must be in [0, 64]";
-  if (o.evaluation_cost < 1) return "registration evaluation_cost must be >= 1";
-  if (o.profile_cells < 0 || o.profile_cells > 8) return "registration profile_cells must be in [0, 8]";
-  if (!(o.flat_fraction >= 0.0 && o.flat_fraction < 1.0))
-    return "registration flat_fraction must be in [0, 1)";
-  if (!(o.turned_step_rad > 0.0 && o.turned_step_rad < 0.2))
-    return "registration turned_step_rad must be in (0, 0.2)";
-  if (o.min_occupied_cells < 0 || o.min_score < 0 || o.min_occupied_agreement < 0)
-    return "registration cell thresholds must be >= 0";
-  if (!(o.min_agreement >= 0.0 && o.min_agreement <= 1.0))
-    return "registration min_agreement must be in [0, 1]";
-  if (!(o.min_occupied_fraction >= 0.0 && o.min_occupied_fraction <= 1.0))
-    return "registration min_occupied_fraction must be in [0, 1]";
-  if (!(o.min_margin_fraction >= 0.0 && o.min_margin_fraction <= 1.0))
-    return "registration min_margin_fraction must be in [0, 1]";
-  return nullptr;
+void check(const RegistrationOptions& o, const base::OptionCheck& c) {
+  c.nested("climb", o.climb);
+  c.nested("recovery_climb", o.recovery_climb);
+  c.range("centre_steps", o.centre_steps, 0, 64);
+  c.range("evaluation_cost", o.evaluation_cost, std::int64_t{1}, std::int64_t{1} << 30);
+  c.range("profile_cells", o.profile_cells, 0, 8);
+  c.require(o.flat_fraction >= 0.0 && o.flat_fraction < 1.0, "flat_fraction", "must be in [0, 1)");
+  c.require(o.turned_step_rad > 0.0 && o.turned_step_rad < 0.2, "turned_step_rad", "must be in (0, 0.2)");
+  c.range("min_occupied_cells", o.min_occupied_cells, 0, 1 << 24);
+  c.range("min_score", o.min_score, 0, 1 << 24);
+  c.range("min_occupied_agreement", o.min_occupied_agreement, 0, 1 << 24);
+  c.range("min_agreement", o.min_agreement, 0.0, 1.0);
+  c.range("min_occupied_fraction", o.min_occupied_fraction, 0.0, 1.0);
+  c.range("min_margin_fraction", o.min_margin_fraction, 0.0, 1.0);
 }
 
 const char* to_string(RegistrationStatus s) {
@@ -47,7 +42,7 @@ const char* to_string(RegistrationStatus s) {
 
 namespace {
 const RegistrationOptions& checked(const RegistrationOptions& o) {
-  if (const char* e = validate(o)) throw std::invalid_argument(e);
+  base::validate(o, "registration option");
   return o;
 }
 }  // namespace

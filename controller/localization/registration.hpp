@@ -6,6 +6,7 @@
 
 #include <cstdint>
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/match/hill_climb.hpp"
 #include "controller/match/match_types.hpp"
@@ -90,7 +91,8 @@ struct RegistrationOptions {
   double turned_step_rad = hal::deg_to_rad(1.0);
 };
 
-const char* validate(const RegistrationOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const RegistrationOptions& o, const base::OptionCheck& c);
 
 enum class RegistrationStatus : std::uint8_t {
   kAccepted = 0,

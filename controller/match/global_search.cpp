@@ -28,22 +28,22 @@ HillClimbOptions default_refinement_options() {
   return o;
 }
 
-const char* validate(const GlobalSearchOptions& o) {
-  if (o.window_cells < 0 || o.window_cells > 31) return "window_cells must be in [0, 31]";
-  if (!(o.distinct_rotation_rad > 0.0)) return "distinct_rotation_rad must be positive";
-  if (o.distinct_offset_cells < 0) return "distinct_offset_cells must be >= 0";
-  return validate(o.refinement);
+void check(const GlobalSearchOptions& o, const base::OptionCheck& c) {
+  c.range("window_cells", o.window_cells, 0, 31);
+  c.require(o.distinct_rotation_rad > 0.0 && std::isfinite(o.distinct_rotation_rad), "distinct_rotation_rad", "must be positive");
+  c.range("distinct_offset_cells", o.distinct_offset_cells, 0, 1 << 16);
+  c.nested("refinement", o.refinement);
 }
 
 GlobalSearch::GlobalSearch(const GlobalSearchOptions& options, int angle_count)
     : options_(options), angle_count_(angle_count), hill_(options.refinement) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  base::validate(options_, "global search option");
   if (angle_count_ < 1) throw std::invalid_argument("angle_count must be >= 1");
   side_ = required_block(options_.window_cells);
   leaves_.assign(static_cast<std::size_t>(angle_count_) * side_ * side_, kUnseen);
   roots_.assign(angle_count_, Node{});
   // Depth-first: at most four siblings waiting per level, and levels halve the block (<= 7).
-  stack_.reserve(4 * 8);
+  stack_ = base::FixedVector<Node>(4 * 8);
   const double step = hal::kTwoPi / angle_count_;
   near_k_ = std::max(1, static_cast<int>(std::ceil(options_.distinct_rotation_rad / step - 1e-9)));
 }

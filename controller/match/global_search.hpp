@@ -21,6 +21,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
+#include "controller/base/fixed_vector.hpp"
 #include "controller/match/fast_score.hpp"
 #include "controller/match/hill_climb.hpp"
 
@@ -42,7 +44,8 @@ struct GlobalSearchOptions {
   HillClimbOptions refinement = default_refinement_options();
 };
 
-const char* validate(const GlobalSearchOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const GlobalSearchOptions& o, const base::OptionCheck& c);
 
 class GlobalSearch {
  public:
@@ -117,7 +120,7 @@ class GlobalSearch {
   int root_level_ = 0;
   std::vector<int> leaves_;  // lattice scores seen, kUnseen where not evaluated
   std::vector<Node> roots_;  // one per angle searched, sorted by bound
-  std::vector<Node> stack_;  // depth-first frontier (fixed capacity)
+  base::FixedVector<Node> stack_;  // depth-first frontier (fixed capacity)
   HillClimb hill_;
   const RotatedGridSet* rec_ = nullptr;
   const PooledGrid* stored_ = nullptr;

@@ -8,24 +8,22 @@
 
 namespace magellan::controller::match {
 
-const char* validate(const HillClimbOptions& o) {
-  if (!(o.initial_step_m > 0.0) || !(o.initial_step_rad > 0.0))
-    return "hill climb initial steps must be positive";
-  if (!(o.min_step_m > 0.0 && o.min_step_m <= o.initial_step_m) ||
-      !(o.min_step_rad > 0.0 && o.min_step_rad <= o.initial_step_rad))
-    return "hill climb min steps must be positive and at most the initial steps";
-  if (!(o.max_offset_m >= 0.0) || !(o.max_rotation_rad >= 0.0))
-    return "hill climb bounds must be >= 0";
-  if (o.max_evaluations < 1) return "hill climb max_evaluations must be >= 1";
-  if (o.sideways_moves < 0) return "hill climb sideways_moves must be >= 0";
-  if (!(o.distinct_offset_m > 0.0) || !(o.distinct_rotation_rad > 0.0))
-    return "hill climb distinct_offset_m and distinct_rotation_rad must be positive";
-  return nullptr;
+void check(const HillClimbOptions& o, const base::OptionCheck& c) {
+  c.require(o.initial_step_m > 0.0 && std::isfinite(o.initial_step_m), "initial_step_m", "must be positive");
+  c.require(o.initial_step_rad > 0.0 && std::isfinite(o.initial_step_rad), "initial_step_rad", "must be positive");
+  c.require(o.min_step_m > 0.0 && o.min_step_m <= o.initial_step_m, "min_step_m", "must be positive and at most initial_step_m");
+  c.require(o.min_step_rad > 0.0 && o.min_step_rad <= o.initial_step_rad, "min_step_rad", "must be positive and at most initial_step_rad");
+  c.range("max_offset_m", o.max_offset_m, 0.0, 1e3);
+  c.range("max_rotation_rad", o.max_rotation_rad, 0.0, 2.0 * hal::kPi);
+  c.range("max_evaluations", o.max_evaluations, 1, 1 << 24);
+  c.range("sideways_moves", o.sideways_moves, 0, 1 << 20);
+  c.require(o.distinct_offset_m > 0.0 && std::isfinite(o.distinct_offset_m), "distinct_offset_m", "must be positive");
+  c.require(o.distinct_rotation_rad > 0.0 && std::isfinite(o.distinct_rotation_rad), "distinct_rotation_rad", "must be positive");
 }
 
 HillClimb::HillClimb(const HillClimbOptions& options) : options_(options) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
-  history_.reserve(static_cast<std::size_t>(options_.max_evaluations) + 7);
+  base::validate(options_, "hill climb option");
+  history_ = base::FixedVector<Visit>(static_cast<std::size_t>(options_.max_evaluations) + 7);
 }
 
 bool HillClimb::start(const grid::EvidenceGrid& rec, const grid::EvidenceGrid& stored,
@@ -59,7 +57,7 @@ int HillClimb::evaluate(const CellTransform& t) {
   const int s = reference_score(*rec_, *stored_, t, metric_);
   ++result_.evaluations;
   ++result_.reference_evaluations;
-  if (history_.size() < history_.capacity()) history_.push_back({t, s});
+  history_.push_back({t, s});  // refused once full: the history is advisory
   return s;
 }
 

@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
+#include "controller/base/fixed_vector.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/match/match_types.hpp"
 
@@ -40,7 +42,8 @@ struct HillClimbOptions {
   int sideways_moves = 4;
 };
 
-const char* validate(const HillClimbOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const HillClimbOptions& o, const base::OptionCheck& c);
 
 class HillClimb {
  public:
@@ -74,7 +77,7 @@ class HillClimb {
   void finish();
 
   HillClimbOptions options_;
-  std::vector<Visit> history_;
+  base::FixedVector<Visit> history_;
   const grid::EvidenceGrid* rec_ = nullptr;
   const grid::EvidenceGrid* stored_ = nullptr;
   Metric metric_ = Metric::kThreeState;

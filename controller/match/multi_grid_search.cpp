@@ -17,15 +17,23 @@ HillClimbOptions paper_recognition_options() {
   return o;
 }
 
+void check(const MultiGridSearchOptions& o, const base::OptionCheck& c) {
+  c.nested("search", o.search);
+  c.nested("paper", o.paper);
+  c.range("max_grids", o.max_grids, 1, 1 << 16);
+  c.range("probe_roots", o.probe_roots, 0, 1 << 16);
+  c.range("place_margin_cap", o.place_margin_cap, 1, 1 << 24);
+}
+
 MultiGridSearch::MultiGridSearch(const MultiGridSearchOptions& options, int angle_count)
-    : options_(options), search_(options.search, angle_count), hill_(options.paper) {
-  if (options_.max_grids < 1) throw std::invalid_argument("max_grids must be >= 1");
-  if (options_.probe_roots < 0) throw std::invalid_argument("probe_roots must be >= 0");
-  if (options_.place_margin_cap < 1) throw std::invalid_argument("place_margin_cap must be >= 1");
-  stored_.reserve(options_.max_grids);
-  lattice_.reserve(options_.max_grids);
-  probes_.reserve(options_.max_grids);
-  order_.reserve(options_.max_grids);
+    : options_(base::validate(options, "multi-grid search option")),
+      search_(options.search, angle_count),
+      hill_(options.paper) {
+  const auto n = static_cast<std::size_t>(options_.max_grids);
+  stored_ = base::FixedVector<const PooledGrid*>(n);
+  lattice_ = base::FixedVector<int>(n);
+  probes_ = base::FixedVector<int>(n);
+  order_ = base::FixedVector<int>(n);
 }
 
 bool MultiGridSearch::begin(std::span<const PooledGrid* const> stored, bool need_blocks) {

@@ -19,6 +19,7 @@
 #include <span>
 #include <vector>
 
+#include "controller/base/fixed_vector.hpp"
 #include "controller/match/global_search.hpp"
 
 namespace magellan::controller::match {
@@ -40,6 +41,9 @@ struct MultiGridSearchOptions {
   // the exact runner-up (the ambiguity threshold is far below it).
   int place_margin_cap = 300;
 };
+
+// Limits of every field (base::OptionCheck).
+void check(const MultiGridSearchOptions& o, const base::OptionCheck& c);
 
 class MultiGridSearch {
  public:
@@ -85,15 +89,15 @@ class MultiGridSearch {
   bool paper_ = false;
   const grid::EvidenceGrid* rec_grid_ = nullptr;
   CellTransform initial_;
-  std::vector<const PooledGrid*> stored_;
-  std::vector<int> lattice_;
+  base::FixedVector<const PooledGrid*> stored_;
+  base::FixedVector<int> lattice_;
   const RotatedGridSet* rec_ = nullptr;
   Metric metric_ = Metric::kThreeState;
   SearchStatus status_ = SearchStatus::kIdle;
   bool probing_ = false;  // the probes are running (grid next_)
   int probe_floor_ = -1;  // second-highest probe score - 1
-  std::vector<int> probes_;
-  std::vector<int> order_;  // grids in scanning order (teaching order, or by probe once probed)
+  base::FixedVector<int> probes_;
+  base::FixedVector<int> order_;  // grids in scanning order (teaching order, or by probe once probed)
   int next_ = 0;        // grid being scanned; == size once the winner's full search runs
   bool final_ = false;  // the winner's full search is running
   int best_ = -1, second_ = -1;

@@ -19,9 +19,8 @@ void mask_tail(std::uint64_t* row, int n, int width) {
 
 }  // namespace
 
-const char* validate(const PooledGridOptions& o) {
-  if (o.max_block_cells < 1 || o.max_block_cells > 63) return "max_block_cells must be in [1, 63]";
-  return nullptr;
+void check(const PooledGridOptions& o, const base::OptionCheck& c) {
+  c.range("max_block_cells", o.max_block_cells, 1, 63);
 }
 
 // Block sizes from 1 up to `top`, each level at most twice the one below.
@@ -33,7 +32,7 @@ static std::vector<int> block_sizes(int top) {
 
 PooledGrid::PooledGrid(const PooledGridOptions& options, int grid_width, int grid_height)
     : options_(options), width_(grid_width), height_(grid_height) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  base::validate(options_, "pooled grid option");
   if (width_ < 2 || height_ < 2 || width_ % 2 || height_ % 2 || width_ > 4096 || height_ > 4096)
     throw std::invalid_argument("pooled grids need even grid sizes in [2, 4096]");
   blocks_ = block_sizes(options_.max_block_cells);

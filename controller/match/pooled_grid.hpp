@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 
 namespace magellan::controller::match {
@@ -26,7 +27,8 @@ struct PooledGridOptions {
   int max_block_cells = 11;
 };
 
-const char* validate(const PooledGridOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const PooledGridOptions& o, const base::OptionCheck& c);
 
 class PooledGrid {
  public:

@@ -10,15 +10,14 @@
 
 namespace magellan::controller::match {
 
-const char* validate(const RotatedGridSetOptions& o) {
-  if (o.angle_count < 1 || o.angle_count > 36000) return "angle_count must be in [1, 36000]";
-  return nullptr;
+void check(const RotatedGridSetOptions& o, const base::OptionCheck& c) {
+  c.range("angle_count", o.angle_count, 1, 36000);
 }
 
 RotatedGridSet::RotatedGridSet(const RotatedGridSetOptions& options, int grid_width,
                                int grid_height)
     : options_(options), width_(grid_width), height_(grid_height) {
-  if (const char* err = validate(options_)) throw std::invalid_argument(err);
+  base::validate(options_, "rotated grid option");
   if (width_ < 2 || height_ < 2 || width_ % 2 || height_ % 2 || width_ > 4096 || height_ > 4096)
     throw std::invalid_argument("rotated grids need even grid sizes in [2, 4096]");
   // Holds the grid at any rotation with a cell to spare; even, so that offsets between the

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/match/match_types.hpp"
 
@@ -24,7 +25,8 @@ struct RotatedGridSetOptions {
   int angle_count = 360;
 };
 
-const char* validate(const RotatedGridSetOptions& options);
+// Limits of every field (base::OptionCheck).
+void check(const RotatedGridSetOptions& o, const base::OptionCheck& c);
 
 // A run of consecutive angle indices, first, first + 1, ... (mod angle_count), count of them.
 struct AngleWindow {

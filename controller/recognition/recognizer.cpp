@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "controller/match/reference_score.hpp"
+#include "hal/rng.hpp"
 
 namespace magellan::controller::recognition {
 
@@ -17,22 +18,15 @@ const char* to_string(RecognitionStatus s) {
   return "?";
 }
 
-void RecognizerOptions::validate() const {
-  if (const char* e = match::validate(rotations)) throw std::invalid_argument(e);
-  if (const char* e = match::validate(search.search)) throw std::invalid_argument(e);
-  if (const char* e = match::validate(search.paper)) throw std::invalid_argument(e);
-  if (!(min_agreement >= 0.0 && min_agreement <= 1.0))
-    throw std::invalid_argument("recognizer min_agreement must be in [0, 1]");
-  if (min_margin < 0) throw std::invalid_argument("recognizer min_margin must be >= 0");
-  if (!(prior_window_rad >= 0.0 && prior_window_rad <= hal::kPi))
-    throw std::invalid_argument("recognizer prior_window must be in [0, 180] deg");
+void check(const RecognizerOptions& o, const base::OptionCheck& c) {
+  c.nested("rotations", o.rotations);
+  c.nested("search", o.search);
+  c.range("min_agreement", o.min_agreement, 0.0, 1.0);
+  c.range("min_margin", o.min_margin, 0, 1 << 24);
+  c.range("prior_window_rad", o.prior_window_rad, 0.0, hal::kPi);
 }
 
 namespace {
-const RecognizerOptions& validated(const RecognizerOptions& o) {
-  o.validate();
-  return o;
-}
 match::MultiGridSearchOptions with_capacity(match::MultiGridSearchOptions o, int max_places) {
   o.max_grids = max_places;
   return o;
@@ -40,19 +34,18 @@ match::MultiGridSearchOptions with_capacity(match::MultiGridSearchOptions o, int
 }  // namespace
 
 Recognizer::Recognizer(const RecognizerOptions& options, int max_places, int w, int h)
-    : options_(validated(options)),
+    : options_(base::validate(options, "recognizer option")),
       rotated_(options.rotations, w, h),
-      search_(with_capacity(options.search, max_places), options.rotations.angle_count) {
-  stored_.reserve(static_cast<std::size_t>(max_places));
-  ranking_.reserve(static_cast<std::size_t>(max_places));
-}
+      search_(with_capacity(options.search, max_places), options.rotations.angle_count),
+      stored_(static_cast<std::size_t>(max_places)),
+      ranking_(static_cast<std::size_t>(max_places)) {}
 
-void Recognizer::start(const grid::EvidenceGrid& rec, const core::WorldMap& map,
+void Recognizer::start(const grid::EvidenceGrid& rec, const map::WorldMap& map,
                        std::optional<double> heading_prior_rad) {
   rec_ = &rec;
   map_ = &map;
   stored_.clear();
-  for (int i = 0; i < map.place_count(); ++i) stored_.push_back(&map.place(i).pooled);
+  for (const base::PlaceId i : map::places(map)) stored_.push_back(&map.place(i).pooled);
   ranking_.clear();
   rotation_work_ = 0;
   result_ = RecognitionResult{};
@@ -65,7 +58,7 @@ void Recognizer::start(const grid::EvidenceGrid& rec, const core::WorldMap& map,
                  ? rotated_.window_around(*heading_prior_rad, options_.prior_window_rad)
                  : rotated_.all_angles());
     if (!rotating_) return finish();
-  } else if (!search_.start_paper(rec, stored_, match::Metric::kThreeState,
+  } else if (!search_.start_paper(rec, stored_.view(), match::Metric::kThreeState,
                                   match::CellTransform{0.0, 0.0,
                                                        heading_prior_rad.value_or(0.0)})) {
     return finish();
@@ -82,7 +75,7 @@ match::SearchStatus Recognizer::step(std::int64_t budget) {
     rotation_work_ += rotated_.built() - before;
     if (st == match::SearchStatus::kDone) {
       rotating_ = false;
-      if (!search_.start(rotated_, stored_, match::Metric::kThreeState)) finish();
+      if (!search_.start(rotated_, stored_.view(), match::Metric::kThreeState)) finish();
     }
     return status_;
   }
@@ -99,15 +92,16 @@ void Recognizer::finish() {
     return;
   }
   for (int i = 0; i < static_cast<int>(stored_.size()); ++i)
-    ranking_.push_back(PlaceScore{i, search_.lattice_score(i)});
+    ranking_.push_back(PlaceScore{base::PlaceId(i), search_.lattice_score(i)});
   // Best first; ties keep teaching order.
   std::sort(ranking_.begin(), ranking_.end(), [](const PlaceScore& a, const PlaceScore& b) {
     return a.score != b.score ? a.score > b.score : a.place < b.place;  // no stable_sort buffer
   });
 
   const match::MatchResult& best = search_.best();
-  const core::Place& p = map_->place(search_.best_index());
-  result_.place = search_.best_index();
+  const base::PlaceId best_place(search_.best_index());
+  const map::Place& p = map_->place(best_place);
+  result_.place = best_place;
   result_.room = p.room;
   result_.pose_in_place = match::to_pose(best.transform, p.grid.resolution());
   result_.pose_in_room = p.pose_in_room * result_.pose_in_place;
@@ -126,6 +120,26 @@ void Recognizer::finish() {
     result_.status = RecognitionStatus::kAmbiguous;
   else
     result_.status = RecognitionStatus::kRecognized;
+}
+
+}  // namespace magellan::controller::recognition
+
+namespace magellan::controller::recognition {
+
+std::uint64_t Recognizer::state_hash() const {
+  hal::Fnv1a h;
+  h.add(status_);
+  h.add(rotating_);
+  h.add(rotation_work_);
+  h.add(rotated_.built());
+  h.add(search_.status());
+  h.add(search_.evaluations());
+  h.add(result_.status);
+  h.add(result_.place.value);
+  h.add(result_.pose_in_room);
+  h.add(result_.score);
+  h.add(result_.margin);
+  return h.value();
 }
 
 }  // namespace magellan::controller::recognition

@@ -10,9 +10,11 @@
 
 #include <cstdint>
 #include <optional>
-#include <vector>
+#include <span>
 
-#include "controller/core/world_map.hpp"
+#include "controller/base/fixed_vector.hpp"
+#include "controller/base/ids.hpp"
+#include "controller/map/world_map.hpp"
 #include "controller/match/multi_grid_search.hpp"
 #include "controller/match/rotated_grid_set.hpp"
 
@@ -47,11 +49,13 @@ struct RecognizerOptions {
   // +-5 deg, and a degree more for the refinement to settle in).
   double prior_window_rad = hal::deg_to_rad(6.0);
 
-  void validate() const;  // throws std::invalid_argument
 };
 
+// Limits of every field (base::OptionCheck).
+void check(const RecognizerOptions& o, const base::OptionCheck& c);
+
 struct PlaceScore {
-  int place = -1;
+  base::PlaceId place;
   // Lattice score against that place when it is one of the two best (fast matcher), or the
   // climb's score (paper matcher); -1 when it was only shown not to be among the two best.
   int score = -1;
@@ -59,8 +63,8 @@ struct PlaceScore {
 
 struct RecognitionResult {
   RecognitionStatus status = RecognitionStatus::kNoPlaces;
-  int place = -1;               // best place
-  int room = -1;                // its room
+  base::PlaceId place;          // best place
+  base::RoomId room;            // its room
   hal::Pose2 pose_in_place;     // the robot (recognition grid origin) in the place grid frame
   hal::Pose2 pose_in_room;      // the same in the room frame
   int score = 0;               // refined score against the best place
@@ -81,15 +85,17 @@ class Recognizer {
   // heading_prior_rad, when known: expected rotation of the recognition grid relative to the
   // place grids. The paper matcher starts there (at 0 without one); the fast matcher then
   // searches only within prior_window_rad of it (all 360 deg without one).
-  void start(const grid::EvidenceGrid& rec, const core::WorldMap& map,
+  void start(const grid::EvidenceGrid& rec, const map::WorldMap& map,
              std::optional<double> heading_prior_rad);
   // Spends at most `budget` work units (match evaluations, rotated copies).
   match::SearchStatus step(std::int64_t budget);
   match::SearchStatus status() const { return status_; }
   const RecognitionResult& result() const { return result_; }
   // Places by score, best first (valid once done).
-  const std::vector<PlaceScore>& ranking() const { return ranking_; }
+  std::span<const PlaceScore> ranking() const { return ranking_.view(); }
   const RecognizerOptions& options() const { return options_; }
+  // Hash of the job's progress (stage, work spent) and its last result.
+  std::uint64_t state_hash() const;
 
  private:
   void finish();
@@ -97,10 +103,10 @@ class Recognizer {
   RecognizerOptions options_;
   match::RotatedGridSet rotated_;
   match::MultiGridSearch search_;
-  std::vector<const match::PooledGrid*> stored_;
-  std::vector<PlaceScore> ranking_;
+  base::FixedVector<const match::PooledGrid*> stored_;
+  base::FixedVector<PlaceScore> ranking_;
   const grid::EvidenceGrid* rec_ = nullptr;
-  const core::WorldMap* map_ = nullptr;
+  const map::WorldMap* map_ = nullptr;
   bool rotating_ = false;
   match::SearchStatus status_ = match::SearchStatus::kIdle;
   std::int64_t rotation_work_ = 0;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 namespace {
 constexpr double kTouch = 1e-5;     // m: closer than this counts as touching (> kBackoff)
@@ -94,4 +94,4 @@ std::uint32_t bumper_bits(const Scene& scene, Vec2 centre, double radius, double
   return bits;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -6,7 +6,7 @@
 
 #include "hal/sim/scene.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 // Fraction in [0, 1] of the straight move from centre by `move` that a circle of `radius`
 // can make before it touches a segment or a person; the stop is a micrometre short of the
@@ -23,4 +23,4 @@ double free_fraction(const Scene& scene, Vec2 centre, Vec2 move, double radius, 
 std::uint32_t bumper_bits(const Scene& scene, Vec2 centre, double radius, double heading,
                           int segments, double tolerance);
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
-#include "hal/config_error.hpp"
+#include "hal/io/config_error.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
-using hal::ConfigError;
+using hal::io::ConfigError;
 
 std::vector<hal::Segment> boundary_segments(const std::vector<std::uint8_t>& occupied, int width,
                                             int height, const MapYaml& yaml) {
@@ -50,14 +50,14 @@ FloorPlan load_floor_plan(const std::string& yaml_path) {
   FloorPlan fp;
   fp.yaml_path = yaml_path;
   std::string text;
-  if (!hal::read_whole_file(yaml_path, &text)) throw ConfigError(yaml_path, 0, "cannot open the floor plan YAML file");
+  if (!hal::io::read_whole_file(yaml_path, &text)) throw ConfigError(yaml_path, 0, "cannot open the floor plan YAML file");
   fp.yaml = parse_map_yaml(text, yaml_path);
   const std::filesystem::path image(fp.yaml.image);
   fp.image_path = image.is_absolute()
       ? image.string()
       : (std::filesystem::path(yaml_path).parent_path() / image).string();
   std::string bytes;
-  if (!hal::read_whole_file(fp.image_path, &bytes))
+  if (!hal::io::read_whole_file(fp.image_path, &bytes))
     throw ConfigError(yaml_path, fp.yaml.image_line,
                       "cannot open the floor plan image '" + fp.image_path + "'");
   const PgmImage img = parse_pgm(bytes, fp.image_path);
@@ -69,4 +69,4 @@ FloorPlan load_floor_plan(const std::string& yaml_path) {
   return fp;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -9,15 +9,15 @@
 #include <vector>
 
 #include "hal/geometry.hpp"
-#include "hal/map_server.hpp"
+#include "hal/io/map_server.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
-using hal::MapYaml;
-using hal::occupied_cells;
-using hal::parse_map_yaml;
-using hal::parse_pgm;
-using hal::PgmImage;
+using hal::io::MapYaml;
+using hal::io::occupied_cells;
+using hal::io::parse_map_yaml;
+using hal::io::parse_pgm;
+using hal::io::PgmImage;
 
 // The boundary between occupied and non-occupied cells (outside the image counts as not
 // occupied) as maximal straight axis-aligned runs, in the map frame (yaml.origin applied).
@@ -37,4 +37,4 @@ struct FloorPlan {
 // Loads a YAML file and its image. Errors name the file (and line) at fault.
 FloorPlan load_floor_plan(const std::string& yaml_path);
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 IrSim::IrSim(const hal::IrConfig& geometry, const IrModel& model)
     : geometry_(geometry), model_(model) {
@@ -32,4 +32,4 @@ double IrSim::read(const Scene& scene, Vec2 centre, Vec2 turret_dir, int i, hal:
   return std::clamp(r + model_.sigma_m * rng.normal(), 0.0, hi);
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

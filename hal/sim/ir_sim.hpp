@@ -9,7 +9,7 @@
 #include "hal/sim/scene.hpp"
 #include "hal/sim/sim_config.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 class IrSim {
  public:
@@ -30,4 +30,4 @@ class IrSim {
   std::vector<Vec2> fan_;
 };
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 LaserSim::LaserSim(const hal::RobotConfig& robot, const LaserModel& model)
     : geometry_(robot.laser), model_(model), cos_max_incidence_(std::cos(model.max_incidence_rad)) {
@@ -23,4 +23,4 @@ double LaserSim::read(const Scene& scene, Vec2 centre, Vec2 turret_dir, int k,
   return std::clamp(hit.distance + model_.sigma_m * rng.normal(), lo, hi);
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -9,7 +9,7 @@
 #include "hal/sim/scene.hpp"
 #include "hal/sim/sim_config.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 class LaserSim {
  public:
@@ -29,4 +29,4 @@ class LaserSim {
   std::vector<Vec2> fan_;  // ray directions relative to the turret heading
 };
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

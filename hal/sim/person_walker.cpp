@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 PersonWalker::PersonWalker(const Person& person)
     : path_(person.path),
@@ -72,4 +72,4 @@ Vec2 PersonWalker::position_of(const Progress& p) const {
   return a + (b - a) * (p.along_m / len);
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

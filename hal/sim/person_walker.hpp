@@ -7,7 +7,7 @@
 
 #include "hal/sim/world.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 // Where a person is, for sensors, collisions and reports.
 struct PersonState {
@@ -55,4 +55,4 @@ class PersonWalker {
   Progress progress_;
 };
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

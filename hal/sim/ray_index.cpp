@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 namespace {
 // Buckets are filled conservatively: a segment goes into every cell it passes within this
@@ -177,4 +177,4 @@ bool RayIndex::cast(hal::Vec2 o, hal::Vec2 d, double max_t, hal::RayHit* hit, do
   return true;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

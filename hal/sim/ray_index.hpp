@@ -11,7 +11,7 @@
 
 #include "hal/geometry.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 class RayIndex {
  public:
@@ -94,4 +94,4 @@ void RayIndex::for_each_in_box(hal::Vec2 lo, hal::Vec2 hi, F&& f) const {
     }
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

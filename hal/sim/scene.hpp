@@ -8,7 +8,7 @@
 #include "hal/sim/person_walker.hpp"
 #include "hal/sim/ray_index.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 // a rotated by the rotation whose unit vector is r (complex multiplication): turns a
 // sensor's fixed bearings by the turret heading without a sine or cosine per ray.
@@ -39,4 +39,4 @@ struct Scene {
   }
 };
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

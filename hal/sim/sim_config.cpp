@@ -1,12 +1,12 @@
 #include "hal/sim/sim_config.hpp"
 
-#include "hal/embedded_files.hpp"
-#include "hal/toml_reader.hpp"
+#include "hal/io/embedded_files.hpp"
+#include "hal/io/toml_reader.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 namespace {
-void parse_odometry(const hal::TomlReader& r, const toml::table& t, OdometryError& o) {
+void parse_odometry(const hal::io::TomlReader& r, const toml::table& t, OdometryError& o) {
   r.only_keys(t, {"translation_scale", "translation_sigma", "lateral_sigma", "rotation_drift",
                   "rotation_scale", "rotation_sigma_per_m", "rotation_sigma_per_rad"},
               "[sim.odometry]");
@@ -20,7 +20,7 @@ void parse_odometry(const hal::TomlReader& r, const toml::table& t, OdometryErro
       r.number_in_or(t, "rotation_sigma_per_rad", 0.0, 1.0, o.rotation_sigma_per_rad);
 }
 
-void parse_sonar(const hal::TomlReader& r, const toml::table& t, SonarModel& s) {
+void parse_sonar(const hal::io::TomlReader& r, const toml::table& t, SonarModel& s) {
   r.only_keys(t, {"rays", "sigma_m", "sigma_fraction", "specular_threshold_deg", "max_bounces",
                   "dropout_probability", "crosstalk_probability"},
               "[sim.sonar]");
@@ -35,14 +35,14 @@ void parse_sonar(const hal::TomlReader& r, const toml::table& t, SonarModel& s) 
       r.number_in_or(t, "crosstalk_probability", 0.0, 1.0, s.crosstalk_probability);
 }
 
-void parse_ir(const hal::TomlReader& r, const toml::table& t, IrModel& ir) {
+void parse_ir(const hal::io::TomlReader& r, const toml::table& t, IrModel& ir) {
   r.only_keys(t, {"rays", "sigma_m", "dropout_probability"}, "[sim.ir]");
   ir.rays = static_cast<int>(r.integer_in_or(t, "rays", 1, 64, ir.rays));
   ir.sigma_m = r.number_in_or(t, "sigma_m", 0.0, 1.0, ir.sigma_m);
   ir.dropout_probability = r.number_in_or(t, "dropout_probability", 0.0, 1.0, ir.dropout_probability);
 }
 
-void parse_laser(const hal::TomlReader& r, const toml::table& t, LaserModel& l) {
+void parse_laser(const hal::io::TomlReader& r, const toml::table& t, LaserModel& l) {
   r.only_keys(t, {"sigma_m", "dropout_probability", "max_incidence_deg"}, "[sim.laser]");
   l.sigma_m = r.number_in_or(t, "sigma_m", 0.0, 1.0, l.sigma_m);
   l.dropout_probability = r.number_in_or(t, "dropout_probability", 0.0, 1.0, l.dropout_probability);
@@ -52,7 +52,7 @@ void parse_laser(const hal::TomlReader& r, const toml::table& t, LaserModel& l) 
 }  // namespace
 
 SimConfig parse_sim_config(std::string_view text, const std::string& source) {
-  const hal::TomlReader r(text, source);
+  const hal::io::TomlReader r(text, source);
   const toml::table& sim = r.table(r.root(), "sim");
   r.only_keys(sim, {"physics_substeps", "index_cell_m", "odometry", "sonar", "ir", "laser"}, "[sim]");
   SimConfig c;
@@ -67,9 +67,9 @@ SimConfig parse_sim_config(std::string_view text, const std::string& source) {
 
 SimConfig default_sim_config() {
   static const char* kPath = "assets/robot/nomad200.toml";
-  const auto text = hal::find_embedded(kPath);
-  if (!text) throw hal::ConfigError(kPath, 0, "built-in robot configuration missing from this build");
+  const auto text = hal::io::find_embedded(kPath);
+  if (!text) throw hal::io::ConfigError(kPath, 0, "built-in robot configuration missing from this build");
   return parse_sim_config(*text, kPath);
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -9,7 +9,7 @@
 
 #include "hal/geometry.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 // Odometry error (slip), applied to true motion while the encoders count the ideal motion.
 // Per period with wheel travel ds (m) and commanded base rotation dphi (rad):
@@ -63,10 +63,10 @@ struct SimConfig {
   double index_cell_m = 0.5;             // bucket edge of the ray-casting grid
 };
 
-// Parses the [sim] table of a robot file; throws hal::ConfigError (file:line: key ...).
+// Parses the [sim] table of a robot file; throws hal::io::ConfigError (file:line: key ...).
 // Keys left out keep the ideal values above; unknown keys are errors.
 SimConfig parse_sim_config(std::string_view toml_text, const std::string& source_name);
 // The built-in configuration (the [sim] table of assets/robot/nomad200.toml).
 SimConfig default_sim_config();
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -12,7 +12,7 @@
 #include "hal/sim/scene.hpp"
 #include "hal/sim/sonar_sim.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 namespace nomad = hal::nomad200;
 
@@ -293,4 +293,4 @@ double Simulator::cast(Vec2 origin, double angle, double max_range) const {
   return scene().cast(origin, hal::unit(angle), max_range, &hit) ? hit.distance : max_range;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

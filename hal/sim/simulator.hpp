@@ -33,7 +33,7 @@
 #include "hal/sim/sim_config.hpp"
 #include "hal/sim/world.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 class RayIndex;
 class SonarSim;
@@ -140,4 +140,4 @@ class Simulator final : public hal::RobotBackend {
   SimStats stats_;
 };
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 namespace {
 constexpr double kBounceMinT = 1e-6;  // m: a reflected ray does not meet its own surface again
@@ -84,4 +84,4 @@ SonarReading SonarSim::read(const Scene& scene, Vec2 centre, Vec2 turret_dir, in
   return r;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

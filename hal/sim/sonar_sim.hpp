@@ -12,7 +12,7 @@
 #include "hal/sim/scene.hpp"
 #include "hal/sim/sim_config.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 // The noiseless return of one cone.
 struct SonarEcho {
@@ -58,4 +58,4 @@ class SonarSim {
   std::vector<Vec2> fan_;       // ray directions relative to the cone axis (unit vectors)
 };
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -1,6 +1,6 @@
 #include "hal/sim/world.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 std::array<Vec2, 4> Furniture::corners() const {
   const double hl = 0.5 * length_m, hw = 0.5 * width_m;
@@ -59,4 +59,4 @@ Pose2 World::place_in_room_frame(const Place& p) const {
   return r ? r->frame.inverse() * p.pose : p.pose;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

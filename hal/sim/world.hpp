@@ -12,7 +12,7 @@
 
 #include "hal/geometry.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 using hal::Pose2;
 using hal::Segment;
@@ -125,7 +125,7 @@ struct World {
 };
 
 // Parses a world file. base_dir resolves relative paths (the floor plan). Throws
-// hal::ConfigError naming file, line and key on any fault.
+// hal::io::ConfigError naming file, line and key on any fault.
 World parse_world(std::string_view toml_text, const std::string& source_name,
                   const std::string& base_dir);
 // Loads a world from a path, or a built-in world by name ("ncarai", "stanford").
@@ -133,4 +133,4 @@ World load_world(const std::string& path_or_name);
 // Names of the built-in worlds.
 std::vector<std::string> builtin_world_names();
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -1,5 +1,5 @@
 // World files (TOML, documented in docs/worlds.md): parsing and validation. Every fault is a
-// hal::ConfigError naming the file, the line and what was expected.
+// hal::io::ConfigError naming the file, the line and what was expected.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,15 +7,15 @@
 #include <fstream>
 #include <sstream>
 
-#include "hal/embedded_files.hpp"
+#include "hal/io/embedded_files.hpp"
 #include "hal/sim/floor_plan.hpp"
 #include "hal/sim/world.hpp"
 #include "hal/sim/world_geometry.hpp"
-#include "hal/toml_reader.hpp"
+#include "hal/io/toml_reader.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
-using hal::ConfigError;
+using hal::io::ConfigError;
 
 namespace {
 
@@ -348,7 +348,7 @@ class Parser {
     }
   }
 
-  hal::TomlReader r_;
+  hal::io::TomlReader r_;
   std::string base_dir_;
   World w_;
   std::vector<Segment> solids_;  // walls, default furniture and closed doors
@@ -367,7 +367,7 @@ World load_world(const std::string& path_or_name) {
                          path_or_name.compare(path_or_name.size() - 5, 5, ".toml") == 0);
   if (is_name) {
     const std::string asset = kBuiltinPrefix + path_or_name + ".toml";
-    const auto text = hal::find_embedded(asset);
+    const auto text = hal::io::find_embedded(asset);
     if (!text) {
       std::string names;
       for (const auto& n : builtin_world_names()) names += (names.empty() ? "" : ", ") + n;
@@ -388,7 +388,7 @@ World load_world(const std::string& path_or_name) {
 std::vector<std::string> builtin_world_names() {
   std::vector<std::string> names;
   const std::string_view prefix = kBuiltinPrefix, suffix = ".toml";
-  for (const auto& f : hal::embedded_assets()) {
+  for (const auto& f : hal::io::embedded_assets()) {
     const std::string_view p = f.path;
     if (p.size() > prefix.size() + suffix.size() && p.substr(0, prefix.size()) == prefix &&
         p.substr(p.size() - suffix.size()) == suffix) {
@@ -400,4 +400,4 @@ std::vector<std::string> builtin_world_names() {
   return names;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 std::vector<Furniture> arranged_furniture(const World& world, const Layout* layout) {
   std::vector<Furniture> out = world.furniture;
@@ -93,4 +93,4 @@ double polygon_area(const std::vector<Vec2>& polygon) {
   return 0.5 * twice;
 }
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

@@ -7,7 +7,7 @@
 
 #include "hal/sim/world.hpp"
 
-namespace magellan::sim {
+namespace magellan::hal::sim {
 
 // Side of the square grid centred on each room frame: 128 cells over 50 ft (DESIGN.md 5).
 inline constexpr double kRoomGridSide_m = 15.24;
@@ -42,4 +42,4 @@ double room_extent_in_frame(const Room& room);
 // Signed area of a polygon (positive when counter-clockwise).
 double polygon_area(const std::vector<Vec2>& polygon);
 
-}  // namespace magellan::sim
+}  // namespace magellan::hal::sim

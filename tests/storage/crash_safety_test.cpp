@@ -22,7 +22,7 @@
 #include "storage/database.hpp"
 #include "storage/map_store.hpp"
 #include "storage/network_store.hpp"
-#include "storage_test_util.hpp"
+#include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {
 namespace {

@@ -9,7 +9,7 @@
 #include "storage/database_file.hpp"
 #include "storage/map_store.hpp"
 #include "storage/migrations.hpp"
-#include "storage_test_util.hpp"
+#include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {
 namespace {

@@ -2,10 +2,10 @@
 
 #include <catch2/catch.hpp>
 
-#include "hal/config_error.hpp"
+#include "hal/io/config_error.hpp"
 #include "storage/database.hpp"
 #include "storage/map_store.hpp"
-#include "storage_test_util.hpp"
+#include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {
 namespace {
@@ -122,7 +122,7 @@ TEST_CASE("map import reads another tool's map by its thresholds", "[unit]") {
   // 205 -> 0.196 unknown, 254 -> 0.004 free, 230 -> 0.098 free, 128 -> 0.498 unknown.
   CHECK(g.cells == std::vector<std::int16_t>{-120, -120, 0, 250, 250, 0});
 
-  CHECK_THROWS_AS(grid_from_map_text("resolution: 0.05\n", "x.yaml", pgm, "x.pgm"), hal::ConfigError);
+  CHECK_THROWS_AS(grid_from_map_text("resolution: 0.05\n", "x.yaml", pgm, "x.pgm"), hal::io::ConfigError);
   CHECK_THROWS_WITH(grid_from_map_text(yaml, "other.yaml", "P5\n3 2\n255\nab", "other.pgm"),
                     Catch::Contains("other.pgm") && Catch::Contains("truncated"));
   test::TempDir dir;

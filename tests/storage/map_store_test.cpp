@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "storage/network_store.hpp"
-#include "storage_test_util.hpp"
+#include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "storage/map_store.hpp"
 #include "storage/run_store.hpp"
-#include "storage_test_util.hpp"
+#include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {
 namespace {

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "storage/map_store.hpp"
-#include "storage_test_util.hpp"
+#include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {
 namespace {

@@ -1,0 +1,33 @@
+// magellan: the headless onboard program. A thin composition root: parse the command line,
+// build the backend and the controller, run, report.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "magellan " MAGELLAN_VERSION
+      " - MAGELLAN controller for a Nomad 200: evidence grids, place recognition,\n"
+      "continuous localization and adaptive navigation. Worlds are TOML files or the built-in\n"
+      "names 'ncarai' and 'stanford' (docs/worlds.md)."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", MAGELLAN_VERSION);
+  magellan::app::add_sim_command(app);
+  magellan::app::add_teach_command(app);
+  magellan::app::add_recognize_command(app);
+  magellan::app::add_db_command(app);
+  magellan::app::add_map_command(app);
+  magellan::app::add_localize_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "magellan: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

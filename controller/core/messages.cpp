@@ -1,0 +1,107 @@
+#include "controller/core/messages.hpp"
+
+namespace magellan::controller::core {
+
+static_assert(std::variant_size_v<CommandBody> == static_cast<std::size_t>(CommandType::kAddLink) + 1,
+              "CommandType lists CommandBody's alternatives in order");
+static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kLinkAdded) + 1,
+              "EventType lists EventBody's alternatives in order");
+static_assert(std::is_trivially_copyable_v<Command>, "commands are plain data");
+static_assert(std::is_trivially_copyable_v<Event>, "events are plain data");
+
+const char* to_string(CommandType t) {
+  switch (t) {
+    case CommandType::kGoToPose: return "go to pose";
+    case CommandType::kStop: return "stop";
+    case CommandType::kSetPose: return "set pose";
+    case CommandType::kSetRoom: return "set room";
+    case CommandType::kAddRoomViewpoint: return "add room viewpoint";
+    case CommandType::kTeachPlace: return "teach place";
+    case CommandType::kRecognize: return "recognize";
+    case CommandType::kSetRoomTransform: return "set room transform";
+    case CommandType::kAddLink: return "add link";
+  }
+  return "?";
+}
+
+const char* to_string(Severity s) {
+  switch (s) {
+    case Severity::kInfo: return "info";
+    case Severity::kWarning: return "warning";
+    case Severity::kError: return "error";
+  }
+  return "?";
+}
+
+const char* to_string(RejectReason r) {
+  switch (r) {
+    case RejectReason::kBusy: return "busy with a sweep, a recognition or a drive";
+    case RejectReason::kNotFinite: return "pose is not finite";
+    case RejectReason::kNameMissing: return "name missing";
+    case RejectReason::kNameTooLong: return "name too long";
+    case RejectReason::kNameTaken: return "a place of that name exists";
+    case RejectReason::kUnknownRoom: return "unknown room";
+    case RejectReason::kUnknownPlace: return "unknown place";
+    case RejectReason::kNoTransform: return "no transform between the rooms";
+    case RejectReason::kSameRoom: return "a room transform needs two different rooms";
+    case RejectReason::kSamePlace: return "a link needs two different places";
+    case RejectReason::kBadConfidence: return "link confidence must be in (0, 1]";
+    case RejectReason::kRoomCapacity: return "room capacity (max_rooms) reached";
+    case RejectReason::kPlaceCapacity: return "place capacity (max_places) reached";
+    case RejectReason::kLinkCapacity: return "link capacity (max_links) reached";
+    case RejectReason::kTransformCapacity: return "room transform capacity reached";
+  }
+  return "?";
+}
+
+const char* to_string(EventType t) {
+  switch (t) {
+    case EventType::kGoalReached: return "goal reached";
+    case EventType::kGoalFailed: return "goal failed";
+    case EventType::kBumped: return "bumped";
+    case EventType::kPoseDefined: return "pose defined";
+    case EventType::kViewpointAdded: return "viewpoint added";
+    case EventType::kPlaceTaught: return "place taught";
+    case EventType::kRecognized: return "recognized";
+    case EventType::kRoomChanged: return "room changed";
+    case EventType::kSweepFailed: return "sweep failed";
+    case EventType::kCommandRejected: return "command rejected";
+    case EventType::kPoseCorrected: return "pose corrected";
+    case EventType::kRegistrationRejected: return "registration rejected";
+    case EventType::kRoomTransformSet: return "room transform set";
+    case EventType::kLinkAdded: return "link added";
+  }
+  return "?";
+}
+
+namespace command {
+
+Command go_to(const hal::Pose2& pose, bool use_heading, std::uint32_t id) {
+  return {id, GoToPose{pose, use_heading}};
+}
+Command stop(std::uint32_t id) { return {id, Stop{}}; }
+Command set_pose(const hal::Pose2& pose, std::string_view room, std::uint32_t id) {
+  return {id, SetPose{pose, Name(room)}};
+}
+Command set_room(std::string_view room, std::uint32_t id) { return {id, SetRoom{Name(room)}}; }
+Command add_room_viewpoint(std::string_view room, std::uint32_t id) {
+  return {id, AddRoomViewpoint{Name(room)}};
+}
+Command teach_place(std::string_view place, std::string_view room, std::uint32_t id) {
+  return {id, TeachPlace{Name(place), Name(room)}};
+}
+Command recognize(bool apply, std::uint32_t id) { return {id, Recognize{false, 0.0, apply}}; }
+Command recognize_with_heading(double heading_prior_rad, bool apply, std::uint32_t id) {
+  return {id, Recognize{true, heading_prior_rad, apply}};
+}
+Command set_room_transform(std::string_view from, std::string_view to, const hal::Pose2& from_to,
+                           std::uint32_t id) {
+  return {id, SetRoomTransform{Name(from), Name(to), from_to}};
+}
+Command add_link(std::string_view from, std::string_view to, double confidence, std::uint32_t id) {
+  return {id, AddLink{Name(from), Name(to), confidence}};
+}
+
+}  // namespace command
+
+}  // namespace magellan::controller::core

@@ -1,0 +1,87 @@
+// Controller::state_hash: everything that determines what the controller does next, so that
+// two controllers with equal hashes behave the same on the same input (replay compares it
+// tick by tick). A field left out here is a divergence replay cannot see.
+#include "controller/core/controller.hpp"
+#include "hal/rng.hpp"
+
+namespace magellan::controller::core {
+
+namespace {
+
+void add(hal::Fnv1a& h, const Name& n) {
+  h.add(n.view().size());
+  h.add_bytes(n.c_str(), n.view().size());
+  h.add(n.truncated());
+}
+
+// Commands field by field (never their padding).
+void add(hal::Fnv1a& h, const Command& c) {
+  h.add(c.id);
+  h.add(c.type());
+  std::visit(
+      [&](const auto& m) {
+        using T = std::decay_t<decltype(m)>;
+        if constexpr (std::is_same_v<T, GoToPose>) {
+          h.add(m.pose);
+          h.add(m.use_heading);
+        } else if constexpr (std::is_same_v<T, SetPose>) {
+          h.add(m.pose);
+          add(h, m.room);
+        } else if constexpr (std::is_same_v<T, SetRoom> || std::is_same_v<T, AddRoomViewpoint>) {
+          add(h, m.room);
+        } else if constexpr (std::is_same_v<T, TeachPlace>) {
+          add(h, m.place);
+          add(h, m.room);
+        } else if constexpr (std::is_same_v<T, Recognize>) {
+          h.add(m.use_heading_prior);
+          h.add(m.heading_prior_rad);
+          h.add(m.apply);
+        } else if constexpr (std::is_same_v<T, SetRoomTransform>) {
+          add(h, m.from);
+          add(h, m.to);
+          h.add(m.from_to);
+        } else if constexpr (std::is_same_v<T, AddLink>) {
+          add(h, m.from);
+          add(h, m.to);
+          h.add(m.confidence);
+        }
+      },
+      c.body);
+}
+
+}  // namespace
+
+std::uint64_t Controller::state_hash() const {
+  hal::Fnv1a h;
+  // Time, pose and odometry.
+  h.add(snap_.ticks);
+  h.add(snap_.timestamp_us);
+  h.add(odometry_.state_hash());
+  h.add(snap_.active_room.value);
+  h.add(last_correction_.distance);
+  h.add(last_correction_.position);
+  // The executive: what it is doing and for which command.
+  h.add(snap_.activity);
+  h.add(motion_.state_hash());
+  h.add(goal_command_id_);
+  h.add(sweep_.state_hash());
+  h.add(sweep_purpose_);
+  h.add(sweep_target_.value);
+  h.add(sweep_frame_);
+  add(h, sweep_command_);
+  h.add(sonar_gate_.state_hash());
+  h.add(recognizer_.state_hash());
+  h.add(pending_apply_);
+  h.add(applied_pose_);
+  // What it knows: the map, the grid being built, continuous localization.
+  h.add(map_.state_hash());
+  h.add(scratch_grid_.state_hash());
+  h.add(localizer_.state_hash());
+  // What is waiting: the commands queued for the next tick, the events not yet drained.
+  h.add(inbox_.size());
+  for (std::size_t i = 0; i < inbox_.size(); ++i) add(h, inbox_[i]);
+  h.add(outbox_.size());
+  return h.value();
+}
+
+}  // namespace magellan::controller::core

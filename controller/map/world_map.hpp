@@ -1,0 +1,150 @@
+// What the robot was taught (paper 2.2.2): one room grid per room (centred on the room frame),
+// place grids with their poses in their room's frame, the rigid transforms between adjacent
+// rooms, and the directed links of the place network. Every slot is reserved at construction;
+// adding beyond a capacity is refused with a reason, never grown.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "controller/base/fixed_string.hpp"
+#include "controller/base/ids.hpp"
+#include "controller/grid/evidence_grid.hpp"
+#include "controller/match/pooled_grid.hpp"
+#include "hal/geometry.hpp"
+
+namespace magellan::controller::map {
+
+using base::LinkId;
+using base::Name;
+using base::PlaceId;
+using base::RoomId;
+
+struct Room {
+  Name name;
+  grid::EvidenceGrid grid;  // centred on the room frame's origin, axes along the frame's
+  int viewpoints = 0;       // sweeps fused into the grid since start-up
+  bool mapped = false;      // the grid holds a map: swept here, or loaded from storage
+};
+
+struct Place {
+  Name name;
+  RoomId room;
+  hal::Pose2 pose_in_room;   // centre and heading of the place grid in the room frame
+  grid::EvidenceGrid grid;   // centred on the place, axes along its heading
+  match::PooledGrid pooled;  // the grid as max-pooled bit planes for global search
+};
+
+struct RoomTransform {
+  RoomId from;
+  RoomId to;
+  hal::Pose2 from_to;  // maps coordinates in `from`'s frame to `to`'s frame
+};
+
+struct Link {
+  PlaceId from;
+  PlaceId to;
+  double confidence = 0.5;  // (0, 1]
+  int successes = 0;
+  int failures = 0;
+};
+
+// Why the map refused an addition.
+enum class Refusal : std::uint8_t {
+  kNone,
+  kNameMissing,
+  kNameTooLong,
+  kNameTaken,
+  kUnknownRoom,
+  kUnknownPlace,
+  kSameRoom,
+  kSamePlace,
+  kBadConfidence,
+  kRoomCapacity,
+  kPlaceCapacity,
+  kLinkCapacity,
+  kTransformCapacity,
+};
+const char* to_string(Refusal r);
+
+// Capacities of a map, reserved at construction.
+struct MapCapacity {
+  int rooms = 8;
+  int places = 32;
+  int links = 128;
+};
+
+class WorldMap {
+ public:
+  // pooled_block is the top pooled block the global search needs (GlobalSearch::required_block).
+  WorldMap(const MapCapacity& capacity, const grid::EvidenceGridOptions& grid_options, int pooled_block);
+  WorldMap(const WorldMap&) = delete;
+  WorldMap& operator=(const WorldMap&) = delete;
+
+  // Each returns the new (or, for rooms, the existing) id, or an invalid id with *why set.
+  RoomId add_room(std::string_view name, Refusal* why);
+  PlaceId add_place(std::string_view name, RoomId room, const hal::Pose2& pose_in_room, Refusal* why);
+  bool set_room_transform(RoomId from, RoomId to, const hal::Pose2& from_to, Refusal* why);
+  LinkId add_link(PlaceId from, PlaceId to, double confidence, Refusal* why);
+
+  // Rebuilds a place's pooled planes after its grid changed.
+  void place_grid_changed(PlaceId place) {
+    places_[place.slot()].pooled.prepare(places_[place.slot()].grid);
+  }
+
+  int room_count() const { return room_count_; }
+  int place_count() const { return place_count_; }
+  int link_count() const { return link_count_; }
+  int transform_count() const { return transform_count_; }
+  const MapCapacity& capacity() const { return capacity_; }
+  RoomId find_room(std::string_view name) const;
+  PlaceId find_place(std::string_view name) const;
+  LinkId find_link(PlaceId from, PlaceId to) const;
+  Room& room(RoomId i) { return rooms_[i.slot()]; }
+  const Room& room(RoomId i) const { return rooms_[i.slot()]; }
+  Place& place(PlaceId i) { return places_[i.slot()]; }
+  const Place& place(PlaceId i) const { return places_[i.slot()]; }
+  Link& link(LinkId i) { return links_[i.slot()]; }
+  const Link& link(LinkId i) const { return links_[i.slot()]; }
+  const RoomTransform& transform(int i) const { return transforms_[static_cast<std::size_t>(i)]; }
+  // The transform from room a's frame into room b's, if known (either direction stored).
+  std::optional<hal::Pose2> room_transform(RoomId a, RoomId b) const;
+
+  // Hash of names, poses, transforms, links and grid contents.
+  std::uint64_t state_hash() const;
+
+ private:
+  MapCapacity capacity_;
+  std::vector<Room> rooms_;
+  std::vector<Place> places_;
+  std::vector<RoomTransform> transforms_;
+  std::vector<Link> links_;
+  int room_count_ = 0;
+  int place_count_ = 0;
+  int transform_count_ = 0;
+  int link_count_ = 0;
+};
+
+// Every id of a kind in teaching order, for range-for: `for (RoomId r : rooms(map))`.
+template <typename Id>
+struct Ids {
+  struct Iter {
+    int i;
+    Id operator*() const { return Id(i); }
+    Iter& operator++() {
+      ++i;
+      return *this;
+    }
+    bool operator!=(const Iter& o) const { return i != o.i; }
+  };
+  int count;
+  Iter begin() const { return {0}; }
+  Iter end() const { return {count}; }
+};
+inline Ids<RoomId> rooms(const WorldMap& m) { return {m.room_count()}; }
+inline Ids<PlaceId> places(const WorldMap& m) { return {m.place_count()}; }
+inline Ids<LinkId> links(const WorldMap& m) { return {m.link_count()}; }
+
+}  // namespace magellan::controller::map

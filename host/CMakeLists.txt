@@ -1,0 +1,14 @@
+# magellan_host: what runs around the controller on any backend -- the run loop, the map <->
+# database, run records, reports. magellan_host_sim: its simulation part (teaching a
+# simulated world, routes and trials, errors against the simulated truth), linked only by
+# hosts that run the simulator.
+file(GLOB host_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(magellan_host STATIC ${host_sources})
+magellan_include_view(magellan_host host)
+target_link_libraries(magellan_host PUBLIC magellan_storage magellan_controller magellan_hal_io)
+target_compile_definitions(magellan_host PUBLIC MAGELLAN_VERSION="${PROJECT_VERSION}")
+
+file(GLOB host_sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)
+add_library(magellan_host_sim STATIC ${host_sim_sources})
+magellan_include_view(magellan_host_sim host/sim)
+target_link_libraries(magellan_host_sim PUBLIC magellan_host magellan_sim)

@@ -1,0 +1,150 @@
+#include "host/map_database.hpp"
+
+#include <algorithm>
+#include <ctime>
+#include <filesystem>
+#include <stdexcept>
+
+#include "storage/controller_map.hpp"
+#include "storage/database.hpp"
+#include "storage/map_store.hpp"
+#include "storage/network_store.hpp"
+#include "storage/run_store.hpp"
+
+namespace magellan::host {
+
+using controller::core::Event;
+using controller::core::EventType;
+using controller::core::PlaceTaught;
+using controller::core::ViewpointAdded;
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+namespace {
+void start_run(storage::Database& db, const RunInfo& run) {
+  storage::RunStore(db).start_run(
+      storage::RunRecord{0, utc_now(), run.world, run.seed, MAGELLAN_VERSION, run.options});
+}
+storage::RoomRecord room_record(const controller::map::Room& room) {
+  return storage::RoomRecord{std::string(room.name.view()), "", storage::to_record(room.grid, "room", {})};
+}
+}  // namespace
+
+bool has_taught_map(const std::string& db_path) {
+  if (db_path.empty() || !std::filesystem::exists(db_path)) return false;
+  storage::Database db(db_path, storage::OpenMode::kReadOnly);
+  return storage::MapStore(db).has_map();
+}
+
+bool load_taught_map(const std::string& db_path, const MapExpectation& expected,
+                     controller::core::Controller& ctl) {
+  if (db_path.empty() || !std::filesystem::exists(db_path)) return false;
+  storage::Database db(db_path, storage::OpenMode::kReadOnly);
+  storage::MapStore maps(db);
+  if (!maps.has_map()) return false;
+  const storage::MapRecord m = maps.read_all();
+  for (const std::string& name : expected.places) {
+    const bool found = std::any_of(m.places.begin(), m.places.end(),
+                                   [&](const storage::PlaceRecord& p) { return p.name == name; });
+    if (!found)
+      throw std::runtime_error(db_path + ": holds a map without place '" + name + "' of world '" +
+                               expected.world + "' (taught from another world?); pass --db with "
+                               "another file, or teach again with --replace");
+  }
+  const std::vector<storage::LinkRecord> links = storage::NetworkStore(db).read_links();
+  try {
+    ctl.load([&](controller::map::WorldMap& map) { storage::load_map(m, links, map); });
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(db_path + ": " + e.what());
+  }
+  return true;
+}
+
+struct TeachingWriter::Impl {
+  storage::Database db;
+  storage::MapStore maps{db};
+  explicit Impl(const std::string& path) : db(path, storage::OpenMode::kReadWrite) {}
+};
+
+TeachingWriter::TeachingWriter(const std::string& db_path, bool replace, const RunInfo& run)
+    : impl_(std::make_unique<Impl>(db_path)) {
+  if (impl_->maps.has_map() && !replace)
+    throw std::runtime_error(db_path + ": already holds a taught map; pass --replace to overwrite it");
+  storage::Batch batch(impl_->db);
+  start_run(impl_->db, run);
+  if (replace) impl_->maps.replace_all(storage::MapRecord{});
+  batch.commit();
+}
+
+TeachingWriter::~TeachingWriter() = default;
+
+void TeachingWriter::on_event(const Event& e, const controller::core::Controller& ctl) {
+  const controller::map::WorldMap& map = ctl.map();
+  if (const auto* v = e.get<ViewpointAdded>()) {
+    storage::Batch batch(impl_->db);
+    impl_->maps.write_room(room_record(map.room(v->room)));
+    batch.commit();
+  } else if (const auto* t = e.get<PlaceTaught>()) {
+    const controller::map::Place& p = map.place(t->place);
+    const controller::map::Room& room = map.room(p.room);
+    storage::Batch batch(impl_->db);
+    if (!impl_->maps.read_room(std::string(room.name.view())))  // a room with no viewpoint yet
+      impl_->maps.write_room(room_record(room));
+    impl_->maps.write_place(storage::PlaceRecord{std::string(p.name.view()),
+                                                 std::string(room.name.view()), p.pose_in_room,
+                                                 storage::to_record(p.grid, "place", p.pose_in_room)});
+    batch.commit();
+  }
+}
+
+void TeachingWriter::finish(const controller::core::Controller& ctl) {
+  storage::Batch batch(impl_->db);
+  const storage::MapRecord m = storage::to_record(ctl.map());
+  for (const auto& r : m.rooms) impl_->maps.write_room(r);
+  for (const auto& p : m.places) impl_->maps.write_place(p);
+  for (const auto& t : m.transforms) impl_->maps.write_transform(t);
+  storage::NetworkStore net(impl_->db);
+  for (const storage::LinkRecord& l : storage::links_of(ctl.map())) net.upsert_link(l);
+  batch.commit();
+}
+
+void save_room_grids(const std::string& db_path, const RunInfo& run,
+                     const controller::core::Controller& ctl) {
+  storage::Database db(db_path, storage::OpenMode::kReadWrite);
+  storage::MapStore maps(db);
+  if (!maps.has_map()) throw std::runtime_error(db_path + ": holds no taught map to update");
+  storage::Batch batch(db);
+  start_run(db, run);
+  const std::vector<std::string> stored = maps.room_names();
+  const controller::map::WorldMap& map = ctl.map();
+  for (const controller::map::RoomId i : controller::map::rooms(map)) {
+    const std::string name(map.room(i).name.view());
+    if (std::find(stored.begin(), stored.end(), name) == stored.end())
+      throw std::runtime_error(db_path + ": has no room '" + name + "'");
+    maps.write_room(room_record(map.room(i)));
+  }
+  batch.commit();
+}
+
+void save_taught_map(const std::string& db_path, bool replace, const RunInfo& run,
+                     const controller::core::Controller& ctl) {
+  storage::Database db(db_path, storage::OpenMode::kReadWrite);
+  storage::MapStore maps(db);
+  if (maps.has_map() && !replace)
+    throw std::runtime_error(db_path + ": already holds a taught map; pass --replace to overwrite it");
+  storage::Batch batch(db);
+  start_run(db, run);
+  maps.replace_all(storage::to_record(ctl.map()));
+  storage::NetworkStore net(db);
+  for (const storage::LinkRecord& l : storage::links_of(ctl.map())) net.upsert_link(l);
+  batch.commit();
+}
+
+}  // namespace magellan::host

@@ -1,0 +1,84 @@
+// Small worlds built in code for the simulator tests, and the helpers that build them
+// (test_buildings.hpp has whole buildings).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "hal/sim/world.hpp"
+
+namespace magellan::hal::sim::test {
+
+inline void add_polyline(World& w, std::initializer_list<Vec2> pts, bool closed = false) {
+  const std::vector<Vec2> p(pts);
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) w.walls.push_back({p[i], p[i + 1]});
+  if (closed && p.size() > 2) w.walls.push_back({p.back(), p.front()});
+}
+
+// A rectangle of walls [x0, x1] x [y0, y1].
+inline void add_box(World& w, double x0, double y0, double x1, double y1) {
+  add_polyline(w, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, true);
+}
+
+// A round pillar as a polygon of n sides.
+inline void add_pillar(World& w, Vec2 c, double r, int n) {
+  for (int i = 0; i < n; ++i) {
+    const double a0 = hal::kTwoPi * i / n, a1 = hal::kTwoPi * (i + 1) / n;
+    w.walls.push_back({c + hal::unit(a0) * r, c + hal::unit(a1) * r});
+  }
+}
+
+inline Furniture furniture(std::string name, Pose2 pose, double length, double width) {
+  Furniture f;
+  f.name = std::move(name);
+  f.pose = pose;
+  f.length_m = length;
+  f.width_m = width;
+  return f;
+}
+
+// Nothing at all: every ray reads max range.
+inline World empty_world() {
+  World w;
+  w.name = "empty";
+  return w;
+}
+
+// One long wall x = wall_x from y = -half_length to +half_length; the robot starts at the
+// origin looking along +x (straight at the wall).
+inline World wall_world(double wall_x, double half_length = 20.0) {
+  World w;
+  w.name = "wall";
+  w.walls.push_back({{wall_x, -half_length}, {wall_x, half_length}});
+  return w;
+}
+
+// A closed rectangular room [0, sx] x [0, sy]; the robot starts in the middle.
+inline World box_world(double sx, double sy) {
+  World w;
+  w.name = "box";
+  add_box(w, 0, 0, sx, sy);
+  w.start = {0.5 * sx, 0.5 * sy, 0.0};
+  return w;
+}
+
+// Two rooms joined by a 1.2 m doorway at x = 5, y in [1.4, 2.6]; the door "gate" spans it.
+inline World door_world(bool closed) {
+  World w;
+  w.name = "door";
+  add_box(w, 0, 0, 10, 4);
+  w.walls.push_back({{5, 0}, {5, 1.4}});
+  w.walls.push_back({{5, 2.6}, {5, 4}});
+  Door d;
+  d.name = "gate";
+  d.span = {{5, 1.4}, {5, 2.6}};
+  d.closed = closed;
+  w.doors.push_back(d);
+  w.start = {3.0, 2.0, 0.0};
+  return w;
+}
+
+}  // namespace magellan::hal::sim::test
