@@ -16,7 +16,7 @@ option(MAGELLAN_SANITIZE "Build with address and undefined-behaviour sanitizers"
 # The bit-plane matcher needs the hardware popcount; x86-64-v2 has it and runs everywhere we do.
 set(MAGELLAN_ARCH "x86-64-v2" CACHE STRING "Value for -march")
 
-# Rules that hold in every build (DESIGN.md section 3): no fused multiply-add contraction,
+# Rules that hold in every build (docs/architecture.md): no fused multiply-add contraction,
 # no fast-math, warnings on.
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math -march=${MAGELLAN_ARCH})
 if(CMAKE_BUILD_TYPE MATCHES "Rel")

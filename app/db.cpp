@@ -1,4 +1,4 @@
-// `magellan db check`: reports what is wrong with a database file (DESIGN.md section 11) as a
+// `magellan db check`: reports what is wrong with a database file (docs/storage.md) as a
 // short table, and fails (exit code 1) when anything is.
 #include <iostream>
 #include <memory>

@@ -1,7 +1,6 @@
 // magellan: the headless onboard program. A thin composition root: parse the command line,
 // build the backend and the controller, run, report.
 #include <CLI/CLI.hpp>
-
 #include <exception>
 #include <iostream>
 

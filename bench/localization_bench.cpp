@@ -2,14 +2,13 @@
 // 2.4 m drive with the turret scanning) against a swept room grid, whole and in per-tick
 // slices of the default job budget, and fusing one tick's readings into a short-term grid.
 #include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <vector>
 
 #include "controller/core/options.hpp"
 #include "controller/localization/registration.hpp"
-#include "tests/support/match_test_scenes.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "tests/support/match_test_scenes.hpp"
 
 namespace {
 

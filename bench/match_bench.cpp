@@ -1,10 +1,9 @@
-// Grid matching speed (DESIGN.md section 6): reference against bit-plane evaluations, global
+// Grid matching speed (docs/recognition.md): reference against bit-plane evaluations, global
 // recognition search against 1 to 1,000 stored place grids, registration, and sensor fusion.
 // Grids are synthetic room-like places swept with the real sensor models. The summary at the
 // end prints the fast / reference ratio from the medians (or the single runs).
-#include <benchmark/benchmark.h>
-
 #include <algorithm>
+#include <benchmark/benchmark.h>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -15,8 +14,8 @@
 #include "controller/match/hill_climb.hpp"
 #include "controller/match/multi_grid_search.hpp"
 #include "controller/match/reference_score.hpp"
-#include "tests/support/match_test_scenes.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "tests/support/match_test_scenes.hpp"
 
 namespace {
 

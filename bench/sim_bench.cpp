@@ -2,11 +2,11 @@
 // bounces, 16 IR beams, a 21-ray laser scan), the robot driving and people walking.
 #include <benchmark/benchmark.h>
 
+#include "hal/io/robot_config_file.hpp"
 #include "hal/sim/ray_index.hpp"
 #include "hal/sim/simulator.hpp"
 #include "tests/support/test_buildings.hpp"
 #include "tests/support/wanderer.hpp"
-#include "hal/io/robot_config_file.hpp"
 
 using namespace magellan;
 using namespace magellan::hal::sim;

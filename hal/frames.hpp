@@ -1,5 +1,5 @@
 // The messages between the robot (a HAL backend) and the controller: one SensorFrame in and
-// one CommandFrame out per tick. Plain data, timestamp first, SI units (DESIGN.md sections 4, 9).
+// one CommandFrame out per tick. Plain data, timestamp first, SI units (docs/architecture.md).
 #pragma once
 
 #include <array>

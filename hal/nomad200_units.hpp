@@ -1,6 +1,6 @@
 // The Nomad 200's native units: distances in tenths of an inch, angles in tenths of a degree
 // (0..3599), velocities per second in the same units. They exist only here: a backend speaks
-// native units to the robot and SI to the controller through these conversions (DESIGN.md 4).
+// native units to the robot and SI to the controller through these conversions (docs/architecture.md).
 #pragma once
 
 #include <array>

@@ -1,5 +1,5 @@
 // Seeded pseudo-random numbers with explicit algorithms, so a seed gives the same stream on
-// every standard library (std::*_distribution does not; DESIGN.md section 3).
+// every standard library (std::*_distribution does not; docs/architecture.md).
 #pragma once
 
 #include <cmath>

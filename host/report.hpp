@@ -2,10 +2,9 @@
 // figures as JSON (toml++'s JSON formatter writes it), plus progress on a terminal.
 #pragma once
 
-#include <toml++/toml.h>
-
 #include <cstdint>
 #include <string>
+#include <toml++/toml.h>
 #include <vector>
 
 #include "controller/base/units.hpp"

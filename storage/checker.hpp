@@ -1,5 +1,5 @@
 // `magellan db check`: everything that can be wrong with a database file, found without
-// writing to it (DESIGN.md section 11). File-level faults (missing, empty, not SQLite,
+// writing to it (docs/storage.md). File-level faults (missing, empty, not SQLite,
 // truncated, newer schema) end the check early; otherwise every check below runs.
 #pragma once
 

@@ -1,10 +1,9 @@
 #include "storage/database.hpp"
 
 #include <SQLiteCpp/Statement.h>
-#include <sqlite3.h>
-
 #include <cstdio>
 #include <filesystem>
+#include <sqlite3.h>
 
 #include "storage/database_file.hpp"
 #include "storage/migrations.hpp"

@@ -1,11 +1,10 @@
-// The magellan database file (DESIGN.md section 11): opening with the pragmas every connection
+// The magellan database file (docs/storage.md): opening with the pragmas every connection
 // needs, refusing files it does not understand, migrating the schema in one transaction, and
 // the transaction wrappers the stores and the host write through.
 #pragma once
 
 #include <SQLiteCpp/Database.h>
 #include <SQLiteCpp/Transaction.h>
-
 #include <memory>
 #include <string>
 #include <string_view>

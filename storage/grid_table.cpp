@@ -1,7 +1,6 @@
 #include "storage/grid_table.hpp"
 
 #include <SQLiteCpp/Statement.h>
-
 #include <cmath>
 #include <cstdio>
 

@@ -1,6 +1,6 @@
 // ROS map_server map files (a P5 PGM image and the YAML that places it) from and to a stored
 // grid, so maps can be viewed and edited with ordinary tools. Only the three states matching
-// uses survive the trip (DESIGN.md section 5): occupied (> 0), free (< 0), unknown (== 0);
+// uses survive the trip (docs/recognition.md): occupied (> 0), free (< 0), unknown (== 0);
 // log-odds magnitudes do not.
 //
 // Conventions (map_server): pixel 0 = occupied, 254 = free, 205 = unknown, negate 0,

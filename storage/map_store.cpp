@@ -1,7 +1,6 @@
 #include "storage/map_store.hpp"
 
 #include <SQLiteCpp/Statement.h>
-
 #include <cmath>
 
 #include "storage/grid_table.hpp"

@@ -1,4 +1,4 @@
-// The taught map (DESIGN.md section 11): rooms with their grids and frames, the transforms
+// The taught map (docs/storage.md): rooms with their grids and frames, the transforms
 // between adjacent rooms, and places with their poses and grids. Every write is atomic on its
 // own and joins an open Batch.
 #pragma once

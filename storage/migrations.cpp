@@ -1,7 +1,6 @@
 #include "storage/migrations.hpp"
 
 #include <SQLiteCpp/Database.h>
-
 #include <string>
 
 #include "controller/base/fixed_string.hpp"
@@ -15,7 +14,7 @@ static_assert(kMaxNameLength == controller::base::Name::kMaxLength,
 
 namespace {
 
-// Version 1 (DESIGN.md section 11). STRICT tables: a value of the wrong type is an error, not
+// Version 1 (docs/storage.md). STRICT tables: a value of the wrong type is an error, not
 // a silent conversion. Names are limited to what the controller's inline names hold (39).
 // Poses are metres and radians with theta in [-pi, pi].
 constexpr const char* kSchemaV1 = R"sql(

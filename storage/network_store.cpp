@@ -1,7 +1,6 @@
 #include "storage/network_store.hpp"
 
 #include <SQLiteCpp/Statement.h>
-
 #include <cmath>
 
 namespace magellan::storage {

@@ -1,4 +1,4 @@
-// The adaptive place network as stored (DESIGN.md section 8 and 11): directed links with their
+// The adaptive place network as stored (docs/storage.md): directed links with their
 // confidence and traversal counts, and link_events, the history of every confidence change.
 // The controller decides the new confidence; this store records it.
 #pragma once

@@ -14,7 +14,7 @@ namespace magellan::storage {
 inline constexpr std::size_t kMaxNameLength = 39;  // room and place names; fits base::Name
 inline constexpr int kMaxGridSide = 4096;           // cells; larger sides are refused as corrupt
 
-// An evidence grid (DESIGN.md section 5) as stored. Cell (cx, cy) is cells[cy * width + cx];
+// An evidence grid (docs/recognition.md) as stored. Cell (cx, cy) is cells[cy * width + cx];
 // cx grows along the grid frame's x axis, cy along its y axis, and the grid frame's origin is
 // the centre of the grid, so cell (cx, cy) is centred at
 // ((cx + 0.5 - width / 2) * resolution_m, (cy + 0.5 - height / 2) * resolution_m).
@@ -57,7 +57,7 @@ struct RoomTransform {
   bool operator==(const RoomTransform&) const = default;
 };
 
-// A directed link of the place network (DESIGN.md section 8).
+// A directed link of the place network (docs/storage.md).
 struct LinkRecord {
   std::string from;         // place name
   std::string to;           // place name

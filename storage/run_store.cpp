@@ -1,7 +1,6 @@
 #include "storage/run_store.hpp"
 
 #include <SQLiteCpp/Statement.h>
-
 #include <cmath>
 
 namespace magellan::storage {

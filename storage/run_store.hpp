@@ -1,5 +1,5 @@
 // Runs (one execution of the program against the database) and the place recognition results
-// of each run (DESIGN.md section 11).
+// of each run (docs/storage.md).
 #pragma once
 
 #include <cstdint>

@@ -1,5 +1,5 @@
 // A FIFO whose storage is reserved once at construction: push never allocates and fails
-// (returns false) when full, so a burst of events can be counted, not grown (DESIGN.md 3).
+// (returns false) when full, so a burst of events can be counted, not grown (docs/architecture.md).
 #pragma once
 
 #include <cstddef>

@@ -4,11 +4,11 @@
 
 #include <cstdint>
 
-#include "controller/motion/goto_pose.hpp"
-#include "controller/motion/sweep.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/localization/localizer.hpp"
+#include "controller/motion/goto_pose.hpp"
+#include "controller/motion/sweep.hpp"
 #include "controller/recognition/recognizer.hpp"
 
 namespace magellan::controller::core {

@@ -1,4 +1,4 @@
-// Evidence grid (paper 2.2.1; DESIGN.md section 5): a Cartesian grid of occupancy log-odds
+// Evidence grid (paper 2.2.1; docs/recognition.md): a Cartesian grid of occupancy log-odds
 // centred on its own frame origin (the pose where the grid was built). Cells hold log-odds in
 // int16 fixed point; an update is one addition plus a clamp (OctoMap-style clamping keeps every
 // cell able to change back). Matching (paper 2.3) only looks at three states: above the prior,
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "controller/base/option_check.hpp"
+#include "controller/base/units.hpp"
 #include "hal/geometry.hpp"
 
 namespace magellan::controller::grid {
@@ -36,7 +37,7 @@ struct Cell {
 struct EvidenceGridOptions {
   int width = 128;                      // cells along x; 128 x 128 cover 50 ft x 50 ft
   int height = 128;                     // cells along y
-  double resolution_m = 15.24 / 128.0;  // cell side: 50 ft / 128 = 4.6875 in
+  double resolution_m = base::kPaperCell_m;  // cell side: 50 ft / 128 = 4.6875 in
   // Log-odds of the prior occupancy (0 = p 0.5, which the paper found works well). Cells start
   // here, and "unknown" means exactly this value.
   int prior_log_odds = 0;

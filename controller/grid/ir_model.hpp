@@ -1,4 +1,4 @@
-// Infrared proximity sensor model (paper 2.2.1; DESIGN.md section 5): a short, narrow beam. The
+// Infrared proximity sensor model (paper 2.2.1; docs/recognition.md): a short, narrow beam. The
 // Nomad 200's IR beam (about 5 deg, up to about 24 in) is narrower than a cell over its whole
 // range, so the beam is its axis plus the cells its end arc touches: free evidence along the
 // axis up to the reading, occupied evidence on the cells at the reading. A reading at max range

@@ -1,4 +1,4 @@
-// Laser rangefinder model (paper 2.2.1; DESIGN.md section 5): one narrow ray per reading. Free
+// Laser rangefinder model (paper 2.2.1; docs/recognition.md): one narrow ray per reading. Free
 // evidence in every cell the ray crosses before the return, occupied evidence in the cell of
 // the return; a ray with no return (max range) only clears, and only up to a limit (a dark or
 // glancing surface may have swallowed the beam).

@@ -1,11 +1,12 @@
 // Laser-gated sonar for sweeps (see sonar_gate.hpp).
-#include "hal/rng.hpp"
 #include "controller/grid/sonar_gate.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "hal/rng.hpp"
 
 namespace magellan::controller::grid {
 namespace {

@@ -1,4 +1,4 @@
-// Sonar sensor model (paper 2.2.1; DESIGN.md section 5): the Moravec-Elfes cone. Cells well
+// Sonar sensor model (paper 2.2.1; docs/recognition.md): the Moravec-Elfes cone. Cells well
 // inside the cone before the range get free evidence, the arc at the range gets occupied
 // evidence, both weighted by the angle off the beam axis and by range; a reading at max range
 // (no echo, often a specular reflection) only clears the cone, and only up to a limit.

@@ -1,4 +1,4 @@
-// Continuous localization (paper 2.4; DESIGN.md section 7). Several short-term grids exist at
+// Continuous localization (paper 2.4; docs/localization.md). Several short-term grids exist at
 // once, started at staggered distances of travel; each fuses the readings of every tick at
 // the current odometry pose, relative to the pose where it started (its origin). A grid is
 // mature after maturity_m of travel; it is then registered against the active room grid (a
@@ -12,11 +12,12 @@
 #include <vector>
 
 #include "controller/base/option_check.hpp"
-#include "controller/motion/odometry.hpp"
+#include "controller/base/units.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/localization/map_adapter.hpp"
 #include "controller/localization/registration.hpp"
+#include "controller/motion/odometry.hpp"
 #include "hal/frames.hpp"
 #include "hal/robot_config.hpp"
 
@@ -30,7 +31,7 @@ inline grid::SensorFuserOptions laser_and_ir() {
 
 struct LocalizerOptions {
   bool enabled = true;                // build and register short-term grids while driving
-  double maturity_m = 96.0 * 0.0254;  // travel after which a grid is registered (96 in)
+  double maturity_m = base::inches(96);  // travel after which a grid is registered (paper 2.4)
   RegistrationOptions registration;   // search bounds and acceptance thresholds
   // Registrations rejected in a row (weak, ambiguous or failed) after which the next one
   // searches the recovery bounds (RegistrationOptions::recovery_climb); 0: never.

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "controller/base/option_check.hpp"
+#include "controller/base/units.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/match/hill_climb.hpp"
 #include "controller/match/match_types.hpp"
@@ -25,7 +26,7 @@ inline match::HillClimbOptions paper_registration_climb() {
 
 inline match::HillClimbOptions recovery_registration_climb() {
   match::HillClimbOptions c = paper_registration_climb();
-  c.max_offset_m = 0.4572;                     // +-18 in
+  c.max_offset_m = base::inches(18);           // +-18 in
   c.max_rotation_rad = hal::deg_to_rad(6.0);   // +-6 deg
   c.initial_step_m = 2.0 * c.initial_step_m;   // two cells
   c.initial_step_rad = hal::deg_to_rad(2.0);

@@ -1,4 +1,4 @@
-// Bit-plane match scores (DESIGN.md section 6).
+// Bit-plane match scores (docs/recognition.md).
 #include "controller/match/fast_score.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Fast match score (DESIGN.md section 6): the score of match_types.hpp at a precomputed angle
+// Fast match score (docs/recognition.md): the score of match_types.hpp at a precomputed angle
 // and an integer-cell translation, by AND / popcount over bit-plane rows. Identical to
 // reference_score() at the same transform (tests/controller/match_fast_score_test.cpp).
 //

@@ -1,5 +1,5 @@
-// Branch-and-bound place recognition over 360 deg, then hill-climb refinement (DESIGN.md
-// section 6; paper 2.3 for the metric and the refinement).
+// Branch-and-bound place recognition over 360 deg, then hill-climb refinement
+// (docs/recognition.md; paper 2.3 for the metric and the refinement).
 #include "controller/match/global_search.hpp"
 
 #include <algorithm>
@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
+
+#include "controller/base/units.hpp"
 
 namespace magellan::controller::match {
 namespace {
@@ -17,11 +19,11 @@ constexpr int kUnseen = INT_MIN;
 
 HillClimbOptions default_refinement_options() {
   HillClimbOptions o;
-  o.initial_step_m = 0.5 * 15.24 / 128.0;
+  o.initial_step_m = 0.5 * base::kPaperCell_m;
   o.initial_step_rad = hal::deg_to_rad(0.5);
-  o.min_step_m = 15.24 / 1024.0;
+  o.min_step_m = base::kPaperCell_m / 8.0;
   o.min_step_rad = hal::deg_to_rad(0.125);
-  o.max_offset_m = 15.24 / 128.0;
+  o.max_offset_m = base::kPaperCell_m;
   o.max_rotation_rad = hal::deg_to_rad(1.0);
   o.max_evaluations = 300;
   o.probe_runner_up = false;  // the runner-up comes from the lattice search

@@ -1,4 +1,4 @@
-// Place recognition with no heading prior (DESIGN.md section 6, beyond the paper, which needed
+// Place recognition with no heading prior (docs/recognition.md, beyond the paper, which needed
 // +-5 deg): an exact branch-and-bound over every angle of a RotatedGridSet and a translation
 // window, with upper bounds from the max-pooled levels of a PooledGrid (the scheme of
 // Cartographer's fast correlative scan matcher, adapted to the three-state metric), then the
@@ -21,8 +21,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "controller/base/option_check.hpp"
 #include "controller/base/fixed_vector.hpp"
+#include "controller/base/option_check.hpp"
 #include "controller/match/fast_score.hpp"
 #include "controller/match/hill_climb.hpp"
 

@@ -15,24 +15,26 @@
 #include <cstdint>
 #include <vector>
 
-#include "controller/base/option_check.hpp"
 #include "controller/base/fixed_vector.hpp"
+#include "controller/base/option_check.hpp"
+#include "controller/base/units.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/match/match_types.hpp"
 
 namespace magellan::controller::match {
 
 struct HillClimbOptions {
-  double initial_step_m = 15.24 / 128.0;           // translation step at the start (a cell)
-  double initial_step_rad = hal::deg_to_rad(1.0);  // rotation step at the start
-  double min_step_m = 15.24 / 1024.0;              // halving stops at this translation step
-  double min_step_rad = hal::deg_to_rad(0.125);    // ... and this rotation step
-  double max_offset_m = 0.1524;  // |x|, |y| bound around the initial estimate (6 in)
-  double max_rotation_rad = hal::deg_to_rad(2.0);  // |theta| bound around it (2 deg)
+  double initial_step_m = base::kPaperCell_m;       // translation step at the start (a cell)
+  double initial_step_rad = hal::deg_to_rad(1.0);   // rotation step at the start
+  double min_step_m = base::kPaperCell_m / 8.0;     // halving stops at this translation step
+  double min_step_rad = hal::deg_to_rad(0.125);     // ... and this rotation step
+  // Bounds around the initial estimate: the paper's +-6 in and +-2 deg (paper 2.4).
+  double max_offset_m = base::inches(6);            // |x|, |y|
+  double max_rotation_rad = hal::deg_to_rad(2.0);   // |theta|
   int max_evaluations = 1000;  // hard cap on evaluations (also sizes the history)
   // A transform at least this far from the best along x or y, or this far in theta, is a
   // different solution for the runner-up.
-  double distinct_offset_m = 15.24 / 128.0;
+  double distinct_offset_m = base::kPaperCell_m;
   double distinct_rotation_rad = hal::deg_to_rad(1.0);
   bool probe_runner_up = true;  // score the six neighbourhood-edge transforms at the end
   // Moves to an equal-scoring neighbour allowed per climb when none is better. Nearest-cell

@@ -1,4 +1,4 @@
-// Common vocabulary of grid matching (paper 2.3 and 2.4; DESIGN.md section 6).
+// Common vocabulary of grid matching (paper 2.3 and 2.4; docs/recognition.md).
 //
 // Transform convention. A transform T = (x, y, theta) maps the frame of the recognition (or
 // short-term) grid into the frame of the stored grid: a point p of the recognition frame is at

@@ -4,15 +4,18 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "controller/base/units.hpp"
+#include "hal/rng.hpp"
+
 namespace magellan::controller::match {
 
 HillClimbOptions paper_recognition_options() {
   HillClimbOptions o;
-  o.initial_step_m = 2.0 * 15.24 / 128.0;
+  o.initial_step_m = 2.0 * base::kPaperCell_m;
   o.initial_step_rad = hal::deg_to_rad(2.0);
   o.max_offset_m = 0.6;
   o.max_rotation_rad = hal::deg_to_rad(5.0);
-  o.distinct_offset_m = 2.0 * 15.24 / 128.0;
+  o.distinct_offset_m = 2.0 * base::kPaperCell_m;
   o.distinct_rotation_rad = hal::deg_to_rad(2.0);
   return o;
 }
@@ -187,6 +190,19 @@ SearchStatus MultiGridSearch::step(std::int64_t budget) {
     start_next();
   }
   return status_;
+}
+
+std::uint64_t MultiGridSearch::progress_hash() const {
+  hal::Fnv1a h;
+  h.add(status_);
+  h.add(probing_);
+  h.add(next_);
+  h.add(final_);
+  h.add(evaluations_);
+  h.add(paper_ ? hill_.evaluations() : search_.evaluations_so_far());
+  h.add(best_);
+  h.add(second_);
+  return h.value();
 }
 
 }  // namespace magellan::controller::match

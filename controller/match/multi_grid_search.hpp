@@ -76,6 +76,9 @@ class MultiGridSearch {
   // place was recognized.
   int place_margin() const;
   std::int64_t evaluations() const { return evaluations_; }
+  // Where the search is: the grid being searched, probing or not, and the work spent on it so
+  // far (for state hashes; evaluations() counts finished grids only).
+  std::uint64_t progress_hash() const;
 
  private:
   bool begin(std::span<const PooledGrid* const> stored, bool need_blocks);

@@ -1,4 +1,4 @@
-// Max-pooled bit planes of a stored grid (DESIGN.md section 6).
+// Max-pooled bit planes of a stored grid (docs/recognition.md).
 #include "controller/match/pooled_grid.hpp"
 
 #include <algorithm>

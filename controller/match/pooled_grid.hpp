@@ -1,5 +1,5 @@
-// A stored grid as bit planes, with max-pooled levels for branch-and-bound (DESIGN.md section
-// 6; the idea of Cartographer's fast correlative scan matcher, adapted to the three-state
+// A stored grid as bit planes, with max-pooled levels for branch-and-bound (docs/recognition.md;
+// the idea of Cartographer's fast correlative scan matcher, adapted to the three-state
 // metric). Level 0 holds the exact planes: A = occupied, B = free, C = unknown. Level h has a
 // block size b(h) (1 at level 0, then each level at most twice the one below, up to
 // max_block_cells) and holds, for every position p, A = OR and B = OR of the level-0 bits over

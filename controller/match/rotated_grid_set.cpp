@@ -1,4 +1,4 @@
-// Rotated bit-plane copies of a recognition grid (DESIGN.md section 6).
+// Rotated bit-plane copies of a recognition grid (docs/recognition.md).
 #include "controller/match/rotated_grid_set.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Rotated copies of a recognition grid as bit planes (DESIGN.md section 6): one copy per angle
+// Rotated copies of a recognition grid as bit planes (docs/recognition.md): one copy per angle
 // of a fixed set covering 360 deg, so that a score at any of those angles and any integer-cell
 // translation is AND / popcount over shifted rows (match/fast_score.hpp). The copies are
 // resampled with the same cell lookup as the reference (match/cell_mapping.hpp).

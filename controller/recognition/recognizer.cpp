@@ -132,8 +132,7 @@ std::uint64_t Recognizer::state_hash() const {
   h.add(rotating_);
   h.add(rotation_work_);
   h.add(rotated_.built());
-  h.add(search_.status());
-  h.add(search_.evaluations());
+  h.add(search_.progress_hash());
   h.add(result_.status);
   h.add(result_.place.value);
   h.add(result_.pose_in_room);

@@ -3,15 +3,14 @@
 // world parser so their messages read the same.
 #pragma once
 
-#include <toml++/toml.h>
-
 #include <optional>
 #include <string>
 #include <string_view>
+#include <toml++/toml.h>
 #include <vector>
 
-#include "hal/io/config_error.hpp"
 #include "hal/geometry.hpp"
+#include "hal/io/config_error.hpp"
 
 namespace magellan::hal::io {
 

@@ -1,5 +1,5 @@
 // The robot's body, a circle, against the scene: how far a move can go before it touches
-// something, and which bumper arcs are in contact (DESIGN.md section 10).
+// something, and which bumper arcs are in contact (docs/worlds.md).
 #pragma once
 
 #include <cstdint>

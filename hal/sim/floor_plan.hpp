@@ -1,5 +1,5 @@
 // ROS map_server floor plans (a PGM occupancy image and the YAML that places it) turned into
-// wall segments for the simulator (DESIGN.md section 10). Only the occupied/not-occupied
+// wall segments for the simulator (docs/worlds.md). Only the occupied/not-occupied
 // distinction matters here: occupied pixels become solid, everything else is open floor.
 #pragma once
 

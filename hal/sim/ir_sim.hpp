@@ -1,5 +1,5 @@
 // Simulated infrared proximity ring: a narrow beam sampled by a few rays, short range;
-// anything beyond max range (or nothing) reads max range (DESIGN.md section 10).
+// anything beyond max range (or nothing) reads max range (docs/worlds.md).
 #pragma once
 
 #include <vector>

@@ -1,5 +1,5 @@
 // Simulated planar laser rangefinder: laser.rays rays over the arc centred on the turret
-// heading, from an emitter mount_offset_m ahead of the robot centre (DESIGN.md section 10).
+// heading, from an emitter mount_offset_m ahead of the robot centre (docs/worlds.md).
 #pragma once
 
 #include <vector>

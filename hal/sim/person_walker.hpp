@@ -1,4 +1,4 @@
-// People walking their paths in a simulated world (DESIGN.md section 10): along a polyline at
+// People walking their paths in a simulated world (docs/worlds.md): along a polyline at
 // a constant speed, pausing at each vertex, round a closed loop or to the end and back; one
 // kept waiting by the robot for longer than their patience turns round.
 #pragma once

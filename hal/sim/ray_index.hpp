@@ -2,7 +2,7 @@
 // uniform grid of buckets traversed cell by cell along a ray (the DDA of Amanatides and Woo,
 // "A fast voxel traversal algorithm", 1987). A ray tests only the segments of the cells it
 // crosses and stops at the first cell that ends beyond its nearest hit, so the cost of a cast
-// depends on the distance to the hit, not on the size of the world (DESIGN.md section 10).
+// depends on the distance to the hit, not on the size of the world (docs/worlds.md).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// The simulator backend (DESIGN.md section 10): synchro-drive kinematics with limits,
+// The simulator backend (docs/worlds.md): synchro-drive kinematics with limits,
 // collisions and bumpers, odometry error, sonar cones with specular reflection, IR, laser,
 // walking people, doors and furniture layouts. Seeded and deterministic. Ground truth is for
 // hosts, reports and tests, never for the controller.

@@ -1,4 +1,4 @@
-// Simulated Polaroid sonar ring (DESIGN.md section 10; the specular reflection the paper's
+// Simulated Polaroid sonar ring (docs/worlds.md; the specular reflection the paper's
 // section 2.2.1 discusses). Each transducer's cone is sampled by a fan of rays; a ray that
 // meets a surface at an incidence beyond the specular threshold reflects like a mirror and
 // travels on, so a grazing wall reads long (the range of a reflected path is its total

@@ -1,6 +1,6 @@
 // A simulated world: static structure, movable furniture, doors, rooms with their frames,
 // places, links, mapping viewpoints, people, navigation tasks and layout variants
-// (DESIGN.md section 10). Everything is in the world frame, metres and radians; the file
+// (docs/worlds.md). Everything is in the world frame, metres and radians; the file
 // format is documented in docs/worlds.md and parsed by world_file.cpp.
 #pragma once
 

@@ -8,10 +8,10 @@
 #include <sstream>
 
 #include "hal/io/embedded_files.hpp"
+#include "hal/io/toml_reader.hpp"
 #include "hal/sim/floor_plan.hpp"
 #include "hal/sim/world.hpp"
 #include "hal/sim/world_geometry.hpp"
-#include "hal/io/toml_reader.hpp"
 
 namespace magellan::hal::sim {
 

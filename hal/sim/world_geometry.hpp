@@ -9,7 +9,7 @@
 
 namespace magellan::hal::sim {
 
-// Side of the square grid centred on each room frame: 128 cells over 50 ft (DESIGN.md 5).
+// Side of the square grid centred on each room frame: 128 cells over 50 ft (docs/recognition.md).
 inline constexpr double kRoomGridSide_m = 15.24;
 // Clearance a place, viewpoint, start or tour point needs from walls and furniture: the
 // Nomad 200's radius (0.2286 m) rounded up.

@@ -1,8 +1,8 @@
-#include "storage/checker.hpp"
-
-#include <SQLiteCpp/Statement.h>
 #include <catch2/catch.hpp>
 
+#include <SQLiteCpp/Statement.h>
+
+#include "storage/checker.hpp"
 #include "storage/database.hpp"
 #include "storage/map_store.hpp"
 #include "storage/network_store.hpp"

@@ -5,18 +5,17 @@
 // Each transaction k writes one self-checking group: place g<k> with its grid, a rewrite of
 // the room grid, the link g<k-1> -> g<k>, and outcome k of the link hub_a -> hub_b (tick k).
 // Every value is a function of k, so the parent can tell exactly what must be there.
+#include <catch2/catch.hpp>
+
+#include <SQLiteCpp/Statement.h>
+#include <algorithm>
+#include <cstdio>
 #include <fcntl.h>
+#include <iostream>
 #include <signal.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
-
-#include <SQLiteCpp/Statement.h>
-#include <catch2/catch.hpp>
-
-#include <algorithm>
-#include <cstdio>
-#include <iostream>
 
 #include "storage/checker.hpp"
 #include "storage/database.hpp"

@@ -1,11 +1,10 @@
-#include "storage/database.hpp"
-
-#include <SQLiteCpp/Statement.h>
 #include <catch2/catch.hpp>
 
+#include <SQLiteCpp/Statement.h>
 #include <filesystem>
 
 #include "storage/checker.hpp"
+#include "storage/database.hpp"
 #include "storage/database_file.hpp"
 #include "storage/map_store.hpp"
 #include "storage/migrations.hpp"

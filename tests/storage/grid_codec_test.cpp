@@ -1,7 +1,6 @@
-#include "storage/grid_codec.hpp"
-
 #include <catch2/catch.hpp>
 
+#include "storage/grid_codec.hpp"
 #include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {

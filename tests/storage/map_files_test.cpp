@@ -1,9 +1,8 @@
-#include "storage/map_files.hpp"
-
 #include <catch2/catch.hpp>
 
 #include "hal/io/config_error.hpp"
 #include "storage/database.hpp"
+#include "storage/map_files.hpp"
 #include "storage/map_store.hpp"
 #include "tests/support/storage_test_util.hpp"
 

@@ -1,8 +1,8 @@
-#include "storage/map_store.hpp"
-
-#include <SQLiteCpp/Statement.h>
 #include <catch2/catch.hpp>
 
+#include <SQLiteCpp/Statement.h>
+
+#include "storage/map_store.hpp"
 #include "storage/network_store.hpp"
 #include "tests/support/storage_test_util.hpp"
 

@@ -1,8 +1,7 @@
-#include "storage/run_store.hpp"
-
 #include <catch2/catch.hpp>
 
 #include "storage/map_store.hpp"
+#include "storage/run_store.hpp"
 #include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {

@@ -1,5 +1,5 @@
 // A counting global operator new for the test executable, to prove that tick() and the other
-// per-period calls allocate nothing (DESIGN.md section 3).
+// per-period calls allocate nothing (docs/architecture.md).
 #pragma once
 
 #include <cstdint>

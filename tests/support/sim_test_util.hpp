@@ -4,9 +4,9 @@
 #include <cmath>
 #include <vector>
 
+#include "hal/io/robot_config_file.hpp"
 #include "hal/sim/simulator.hpp"
 #include "tests/support/test_worlds.hpp"
-#include "hal/io/robot_config_file.hpp"
 
 namespace magellan::hal::sim::test {
 

@@ -2,8 +2,6 @@
 // (and the scratch folder of tests/support/temp_dir.hpp).
 #pragma once
 
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -11,12 +9,13 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
-#include "hal/rng.hpp"
-#include "tests/support/temp_dir.hpp"
 #include "controller/base/units.hpp"
+#include "hal/rng.hpp"
 #include "storage/records.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace magellan::storage::test {
 

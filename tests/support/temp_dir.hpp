@@ -2,10 +2,9 @@
 // place for a test's databases and output files.
 #pragma once
 
-#include <stdlib.h>
-
 #include <filesystem>
 #include <stdexcept>
+#include <stdlib.h>
 #include <string>
 
 namespace magellan::test {

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <string>
 
-#include "tests/support/alloc_counter.hpp"
 #include "controller/core/controller.hpp"
-#include "hal/sim/simulator.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "hal/sim/simulator.hpp"
+#include "tests/support/alloc_counter.hpp"
 
 using namespace magellan;
 namespace command = controller::core::command;

@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 
 #include "controller/grid/ir_model.hpp"
-#include "hal/robot_config.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "hal/robot_config.hpp"
 
 using namespace magellan;
 using controller::grid::CellState;

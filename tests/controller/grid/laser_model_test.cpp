@@ -1,13 +1,14 @@
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <cstdlib>
 #include <vector>
 
 #include "controller/grid/cell_ray.hpp"
 #include "controller/grid/laser_model.hpp"
+#include "hal/io/robot_config_file.hpp"
 #include "hal/rng.hpp"
 #include "hal/robot_config.hpp"
-#include "hal/io/robot_config_file.hpp"
 
 using namespace magellan;
 using controller::grid::Cell;

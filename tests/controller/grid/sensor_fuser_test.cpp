@@ -1,9 +1,10 @@
-#include <algorithm>
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "controller/grid/sensor_fuser.hpp"
-#include "tests/support/match_test_scenes.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "tests/support/match_test_scenes.hpp"
 
 using namespace magellan;
 using controller::grid::CellState;

@@ -1,9 +1,10 @@
 #include <catch2/catch.hpp>
+
 #include <cmath>
 
 #include "controller/grid/sonar_model.hpp"
-#include "hal/robot_config.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "hal/robot_config.hpp"
 
 using namespace magellan;
 using controller::grid::CellState;

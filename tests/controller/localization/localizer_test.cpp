@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include "controller/core/controller.hpp"
+#include "hal/io/robot_config_file.hpp"
+#include "hal/sim/simulator.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/support/controller_rig.hpp"
-#include "controller/core/controller.hpp"
-#include "hal/sim/simulator.hpp"
-#include "hal/io/robot_config_file.hpp"
 
 using namespace magellan;
 namespace command = controller::core::command;

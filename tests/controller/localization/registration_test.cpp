@@ -1,12 +1,14 @@
 #include <catch2/catch.hpp>
+
 #include <cmath>
 
+#include "controller/base/units.hpp"
 #include "controller/localization/map_adapter.hpp"
 #include "controller/localization/registration.hpp"
 #include "controller/match/cell_mapping.hpp"
 #include "controller/match/reference_score.hpp"
-#include "tests/support/match_test_scenes.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "tests/support/match_test_scenes.hpp"
 
 using namespace magellan;
 using controller::grid::CellState;
@@ -24,7 +26,7 @@ namespace testing = controller::testing;
 
 namespace {
 
-const double kRes = 15.24 / 128;
+const double kRes = controller::base::kPaperCell_m;
 
 // A room grid swept at three viewpoints (frame = the room's), and a short-term grid centred on
 // `origin` (room frame, the truth) from readings along a 2.4 m path, as the robot sees while
@@ -83,7 +85,7 @@ TEST_CASE("registration recovers offsets up to 6 in and 2 deg within a cell and 
           "[integration]") {
   hal::Rng rng(5);
   Registration reg(RegistrationOptions{});
-  const double e = 0.1524, a = hal::deg_to_rad(2.0);
+  const double e = controller::base::inches(6), a = hal::deg_to_rad(2.0);
   const double errors[][3] = {{e, 0, 0}, {0, -e, 0}, {0, 0, a}, {-e, e, -a},
                               {e, e, a}, {-e, -e, a}, {0.5 * e, -e, -0.5 * a}, {0.07, 0.03, 0.01}};
   int accepted = 0;

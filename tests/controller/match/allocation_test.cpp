@@ -1,15 +1,16 @@
 // Fusing readings, evaluating matches and stepping searches allocate nothing once the objects
-// are constructed (DESIGN.md section 3).
+// are constructed (docs/architecture.md).
 #include <catch2/catch.hpp>
+
 #include <memory>
 #include <vector>
 
 #include "controller/match/hill_climb.hpp"
 #include "controller/match/multi_grid_search.hpp"
 #include "controller/match/reference_score.hpp"
+#include "hal/io/robot_config_file.hpp"
 #include "tests/support/alloc_counter.hpp"
 #include "tests/support/match_test_scenes.hpp"
-#include "hal/io/robot_config_file.hpp"
 
 using namespace magellan;
 using controller::grid::EvidenceGrid;

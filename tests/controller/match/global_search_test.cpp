@@ -1,12 +1,14 @@
-#include <algorithm>
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "controller/base/units.hpp"
 #include "controller/match/global_search.hpp"
 #include "controller/match/reference_score.hpp"
-#include "tests/support/match_test_scenes.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "tests/support/match_test_scenes.hpp"
 
 using namespace magellan;
 using controller::grid::EvidenceGrid;
@@ -22,7 +24,7 @@ using controller::match::SearchStatus;
 
 namespace {
 
-constexpr double kRes = 15.24 / 128;
+constexpr double kRes = controller::base::kPaperCell_m;
 
 MatchResult run(GlobalSearch& s, const RotatedGridSet& rec, const PooledGrid& stored, Metric m,
                 std::int64_t budget) {

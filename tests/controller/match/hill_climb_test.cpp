@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
+
 #include <cmath>
 
+#include "controller/base/units.hpp"
 #include "controller/match/hill_climb.hpp"
 #include "controller/match/reference_score.hpp"
-#include "tests/support/match_test_scenes.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "tests/support/match_test_scenes.hpp"
 
 using namespace magellan;
 using controller::grid::EvidenceGrid;
@@ -52,8 +54,8 @@ MatchResult climb(HillClimb& h, const Registration& r, const CellTransform& init
 TEST_CASE("registration recovers offsets up to 6 in and 2 deg", "[integration]") {
   hal::Rng rng(11);
   HillClimb h(HillClimbOptions{});
-  const double res = 15.24 / 128;
-  const double e = 0.1524, a = hal::deg_to_rad(2.0);
+  const double res = controller::base::kPaperCell_m;
+  const double e = controller::base::inches(6), a = hal::deg_to_rad(2.0);
   const double errors[][3] = {{e, 0, 0},
                               {0, -e, 0},
                               {0, 0, a},
@@ -95,7 +97,7 @@ TEST_CASE("a hill climb gives the same result however it is sliced", "[unit]") {
   hal::Rng rng(12);
   Registration r;
   build(r, rng);
-  const CellTransform start = from_pose(r.truth * hal::Pose2{0.1, -0.12, 0.03}, 15.24 / 128);
+  const CellTransform start = from_pose(r.truth * hal::Pose2{0.1, -0.12, 0.03}, controller::base::kPaperCell_m);
   HillClimb h(HillClimbOptions{});
   const MatchResult whole = climb(h, r, start, 1 << 30);
   for (const std::int64_t budget : {1, 7}) {
@@ -123,7 +125,7 @@ TEST_CASE("a hill climb stays inside its bounds", "[unit]") {
   o.max_rotation_rad = hal::deg_to_rad(0.5);
   HillClimb h(o);
   // Start 4 cells and 3 deg off: the climb cannot reach the truth and stops at its bounds.
-  const double res = 15.24 / 128;
+  const double res = controller::base::kPaperCell_m;
   const CellTransform truth = from_pose(r.truth, res);
   const CellTransform start{truth.x + 4, truth.y - 4, truth.theta + hal::deg_to_rad(3.0)};
   const MatchResult m = climb(h, r, start, 1 << 20);

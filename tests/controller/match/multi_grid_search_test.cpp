@@ -1,12 +1,14 @@
-#include <algorithm>
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <vector>
 
+#include "controller/base/units.hpp"
 #include "controller/match/multi_grid_search.hpp"
-#include "tests/support/match_test_scenes.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "tests/support/match_test_scenes.hpp"
 
 using namespace magellan;
 using controller::grid::EvidenceGrid;
@@ -62,8 +64,8 @@ TEST_CASE("recognition among several places: right place, exact two best", "[int
     REQUIRE(multi.status() == SearchStatus::kDone);
     CHECK(multi.best_index() == place);
     REQUIRE(multi.best().valid);
-    CHECK(std::abs(multi.best().pose.x - at.x) <= 15.24 / 128);
-    CHECK(std::abs(multi.best().pose.y - at.y) <= 15.24 / 128);
+    CHECK(std::abs(multi.best().pose.x - at.x) <= controller::base::kPaperCell_m);
+    CHECK(std::abs(multi.best().pose.y - at.y) <= controller::base::kPaperCell_m);
     CHECK(std::abs(hal::wrap_angle(multi.best().pose.theta - at.theta)) <= hal::deg_to_rad(1.0));
     CHECK(multi.place_margin() > 0);
     // Each grid searched alone: the two best lattice scores are exact, the rest lower.
@@ -147,8 +149,8 @@ TEST_CASE("the paper's matcher recognizes a place within its heading prior", "[i
   while (multi.step(50) != SearchStatus::kDone) {
   }
   CHECK(multi.best_index() == 3);
-  CHECK(std::abs(multi.best().pose.x - at.x) <= 15.24 / 128);
-  CHECK(std::abs(multi.best().pose.y - at.y) <= 15.24 / 128);
+  CHECK(std::abs(multi.best().pose.x - at.x) <= controller::base::kPaperCell_m);
+  CHECK(std::abs(multi.best().pose.y - at.y) <= controller::base::kPaperCell_m);
   // A local climb on two different sweeps: the score's peak itself is a degree or so off.
   CHECK(std::abs(multi.best().pose.theta - at.theta) <= hal::deg_to_rad(1.5));
   for (int i = 0; i < 5; ++i) CHECK(multi.lattice_score(i) > 0);  // every grid scored

@@ -4,8 +4,8 @@
 
 #include "controller/motion/goto_pose.hpp"
 #include "controller/motion/odometry.hpp"
-#include "hal/robot_config.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "hal/robot_config.hpp"
 
 using namespace magellan;
 using controller::motion::GoToPose;

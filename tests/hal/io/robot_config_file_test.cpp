@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
-#include "hal/io/config_error.hpp"
 #include "hal/geometry.hpp"
-#include "hal/robot_config.hpp"
+#include "hal/io/config_error.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "hal/robot_config.hpp"
 
 using namespace magellan::hal;
 using namespace magellan::hal::io;

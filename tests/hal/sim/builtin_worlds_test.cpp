@@ -1,6 +1,7 @@
 // The two built-in worlds modelled on the paper's laboratories (section 3): their rooms,
 // places, networks, tasks and viewpoints, and the geometry that makes them drivable.
 #include <catch2/catch.hpp>
+
 #include <cmath>
 #include <deque>
 #include <set>

@@ -1,15 +1,14 @@
-#include "hal/sim/floor_plan.hpp"
-
-#include <unistd.h>
+#include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 #include "hal/io/config_error.hpp"
+#include "hal/sim/floor_plan.hpp"
 
 namespace magellan::hal::sim {
 namespace {

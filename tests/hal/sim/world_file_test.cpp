@@ -1,10 +1,10 @@
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <unistd.h>
 
 #include "hal/io/config_error.hpp"
 #include "hal/sim/world.hpp"
