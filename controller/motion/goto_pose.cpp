@@ -78,79 +78,62 @@ double escape_bearing(std::uint32_t bumpers, int segments) {
 
 }  // namespace
 
-Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, MotionOutcome* outcome) {
-  *outcome = MotionOutcome::kNone;
-  Velocities v;
-  if (mode_ == MotionMode::kIdle) return v;
-
-  const double elapsed_s = static_cast<double>(odo.timestamp_us - started_us_) * 1e-6;
-  if (elapsed_s > opt_.goal_timeout_s) {
-    mode_ = MotionMode::kIdle;
-    *outcome = MotionOutcome::kTimedOut;
-    return v;
-  }
-
+bool GoToPose::bumped(const OdometryState& odo, std::uint32_t bumpers, MotionOutcome* outcome) {
   // Only a contact ahead or beside is a bump: the base drives along its steering direction, so
   // touching something behind (a wall the robot turned away from) does not stop it, and
   // backing off from that contact would push it into what it touches, over and over.
-  if (mode_ != MotionMode::kBackingOff && contact_towards(bumpers, base_.bumper_segments, 0.0)) {
-    ++bumps_;
-    if (bumps_ > opt_.max_bumps_per_goal) {
-      mode_ = MotionMode::kIdle;
-      *outcome = MotionOutcome::kBlocked;
-      return v;
-    }
-    mode_ = MotionMode::kBackingOff;
-    // Away from every pressed arc: wedged between a table's end ahead and a wall beside and
-    // behind, straight back pushes into the wall and the wheels stall.
-    escape_rad_ = hal::wrap_angle(odo.pose.theta + escape_bearing(bumpers, base_.bumper_segments));
-    backoff_from_ = odo.pose.translation();
-    backoff_started_us_ = odo.timestamp_us;
-    *outcome = MotionOutcome::kBumped;
+  if (mode_ == MotionMode::kBackingOff || !contact_towards(bumpers, base_.bumper_segments, 0.0)) return false;
+  ++bumps_;
+  if (bumps_ > opt_.max_bumps_per_goal) {
+    mode_ = MotionMode::kIdle;
+    *outcome = MotionOutcome::kBlocked;
+    return true;
   }
+  mode_ = MotionMode::kBackingOff;
+  // Away from every pressed arc: wedged between a table's end ahead and a wall beside and
+  // behind, straight back pushes into the wall and the wheels stall.
+  escape_rad_ = hal::wrap_angle(odo.pose.theta + escape_bearing(bumpers, base_.bumper_segments));
+  backoff_from_ = odo.pose.translation();
+  backoff_started_us_ = odo.timestamp_us;
+  *outcome = MotionOutcome::kBumped;
+  return false;
+}
 
-  if (mode_ == MotionMode::kBackingOff) {
-    const double backed = (odo.pose.translation() - backoff_from_).norm();
-    const double backing_s = static_cast<double>(odo.timestamp_us - backoff_started_us_) * 1e-6;
-    const double towards = hal::wrap_angle(escape_rad_ - odo.pose.theta);
-    if (backed >= opt_.backoff_distance_m || backing_s > opt_.backoff_timeout_s ||
-        contact_towards(bumpers, base_.bumper_segments, towards)) {  // backed into something
-      mode_ = MotionMode::kDriving;
-    } else {
-      // Backing along the escape: the wheels point the opposite way, turned in place first.
-      const double err = hal::wrap_angle(towards - hal::kPi);
-      v.steering_radps = limit(opt_.steering_gain * err, base_.max_steering_radps);
-      if (std::abs(err) < kBackAligned) v.translation_mps = -opt_.backoff_speed_mps;
-      v.turret_radps = turret_follow(odo);
-      return v;
-    }
+bool GoToPose::back_off(const OdometryState& odo, std::uint32_t bumpers, Velocities* v) {
+  const double backed = (odo.pose.translation() - backoff_from_).norm();
+  const double backing_s = static_cast<double>(odo.timestamp_us - backoff_started_us_) * 1e-6;
+  const double towards = hal::wrap_angle(escape_rad_ - odo.pose.theta);
+  if (backed >= opt_.backoff_distance_m || backing_s > opt_.backoff_timeout_s ||
+      contact_towards(bumpers, base_.bumper_segments, towards)) {  // backed into something
+    mode_ = MotionMode::kDriving;
+    return false;
   }
+  // Backing along the escape: the wheels point the opposite way, turned in place first.
+  const double err = hal::wrap_angle(towards - hal::kPi);
+  v->steering_radps = limit(opt_.steering_gain * err, base_.max_steering_radps);
+  if (std::abs(err) < kBackAligned) v->translation_mps = -opt_.backoff_speed_mps;
+  v->turret_radps = turret_follow(odo);
+  return true;
+}
 
-  const hal::Vec2 to_goal = goal_.translation() - odo.pose.translation();
-  const double dist = to_goal.norm();
-  if (mode_ == MotionMode::kDriving && dist <= opt_.arrive_tolerance_m) {
-    mode_ = use_heading_ ? MotionMode::kFinalTurn : MotionMode::kIdle;
-    if (!use_heading_) {
-      *outcome = MotionOutcome::kReached;
-      return v;
-    }
-  }
-
-  if (mode_ == MotionMode::kFinalTurn) {
-    const double err = hal::wrap_angle(goal_.theta - odo.pose.theta);
-    const double turret_err = hal::wrap_angle(goal_.theta - odo.turret_rad);
-    if (std::abs(err) <= opt_.heading_tolerance_rad &&
-        std::abs(turret_err) <= opt_.heading_tolerance_rad) {
-      mode_ = MotionMode::kIdle;
-      *outcome = MotionOutcome::kReached;
-      return v;
-    }
-    v.steering_radps = limit(opt_.steering_gain * err, base_.max_steering_radps);
-    v.turret_radps = limit(opt_.turret_gain * turret_err, base_.max_turret_radps);
+Velocities GoToPose::final_turn(const OdometryState& odo, MotionOutcome* outcome) {
+  Velocities v;
+  const double err = hal::wrap_angle(goal_.theta - odo.pose.theta);
+  const double turret_err = hal::wrap_angle(goal_.theta - odo.turret_rad);
+  if (std::abs(err) <= opt_.heading_tolerance_rad && std::abs(turret_err) <= opt_.heading_tolerance_rad) {
+    mode_ = MotionMode::kIdle;
+    *outcome = MotionOutcome::kReached;
     return v;
   }
+  v.steering_radps = limit(opt_.steering_gain * err, base_.max_steering_radps);
+  v.turret_radps = limit(opt_.turret_gain * turret_err, base_.max_turret_radps);
+  return v;
+}
 
-  // Driving: steer at the goal, translate when roughly facing it.
+Velocities GoToPose::drive(const OdometryState& odo, const hal::Vec2& to_goal) const {
+  // Steer at the goal, translate when roughly facing it.
+  Velocities v;
+  const double dist = to_goal.norm();
   const double bearing = std::atan2(to_goal.y, to_goal.x);
   const double err = hal::wrap_angle(bearing - odo.pose.theta);
   v.steering_radps = limit(opt_.steering_gain * err, base_.max_steering_radps);
@@ -162,6 +145,31 @@ Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, Motio
   }
   v.turret_radps = turret_follow(odo);
   return v;
+}
+
+Velocities GoToPose::step(const OdometryState& odo, std::uint32_t bumpers, MotionOutcome* outcome) {
+  *outcome = MotionOutcome::kNone;
+  Velocities v;
+  if (mode_ == MotionMode::kIdle) return v;
+  const double elapsed_s = static_cast<double>(odo.timestamp_us - started_us_) * 1e-6;
+  if (elapsed_s > opt_.goal_timeout_s) {
+    mode_ = MotionMode::kIdle;
+    *outcome = MotionOutcome::kTimedOut;
+    return v;
+  }
+  if (bumped(odo, bumpers, outcome)) return v;  // out of bumps: blocked
+  if (mode_ == MotionMode::kBackingOff && back_off(odo, bumpers, &v)) return v;
+
+  const hal::Vec2 to_goal = goal_.translation() - odo.pose.translation();
+  if (mode_ == MotionMode::kDriving && to_goal.norm() <= opt_.arrive_tolerance_m) {
+    mode_ = use_heading_ ? MotionMode::kFinalTurn : MotionMode::kIdle;
+    if (!use_heading_) {
+      *outcome = MotionOutcome::kReached;
+      return v;
+    }
+  }
+  if (mode_ == MotionMode::kFinalTurn) return final_turn(odo, outcome);
+  return drive(odo, to_goal);
 }
 
 }  // namespace magellan::controller::motion

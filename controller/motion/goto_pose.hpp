@@ -59,6 +59,12 @@ class GoToPose {
   std::uint64_t state_hash() const;
 
  private:
+  // The parts of a step: a new bump (true when it spends the last one), backing off (true
+  // while it lasts), the final turn on the spot, driving at the goal.
+  bool bumped(const OdometryState& odo, std::uint32_t bumpers, MotionOutcome* outcome);
+  bool back_off(const OdometryState& odo, std::uint32_t bumpers, Velocities* v);
+  Velocities final_turn(const OdometryState& odo, MotionOutcome* outcome);
+  Velocities drive(const OdometryState& odo, const hal::Vec2& to_goal) const;
   double limit(double v, double max) const;
   double turret_follow(const OdometryState& odo) const;
 
