@@ -1,5 +1,6 @@
-// The two built-in worlds modelled on the paper's laboratories (section 3): their rooms,
-// places, networks, tasks and viewpoints, and the geometry that makes them drivable.
+// The built-in worlds: the two modelled on the paper's laboratories (section 3) -- their
+// rooms, places, networks, tasks and viewpoints -- and the three test buildings (racks,
+// corridor, offices); for all of them the geometry that makes them drivable.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <deque>
@@ -7,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "hal/sim/simulator.hpp"
 #include "hal/sim/world.hpp"
 #include "hal/sim/world_geometry.hpp"
+#include "hal/io/robot_config_file.hpp"
 
 namespace magellan::hal::sim {
 namespace {
@@ -86,11 +89,10 @@ std::vector<bool> reachable_places(const World& w, const std::vector<Furniture>&
 
 std::string room_of(const World& w, const std::string& place) { return w.find_place(place)->room; }
 
-// Checks that hold for both worlds.
-void check_common(const World& w, std::size_t places, std::size_t min_vp, std::size_t max_vp) {
-  CHECK(w.rooms.size() == 3);
-  CHECK(w.places.size() == places);
-  CHECK(w.tasks.size() == 15);
+// Checks that hold for every built-in world: rooms fit their grids, viewpoints in their
+// rooms, a connected network, places clear and reachable in every layout, straight links
+// with room to spare, people clear of the furniture, a tour from the start.
+void check_drivable(const World& w, std::size_t min_vp, std::size_t max_vp) {
   for (const Room& r : w.rooms) {
     INFO("room " << r.name);
     const auto n = static_cast<std::size_t>(std::count_if(
@@ -98,11 +100,6 @@ void check_common(const World& w, std::size_t places, std::size_t min_vp, std::s
     CHECK(n >= min_vp);
     CHECK(n <= max_vp);
     CHECK(room_extent_in_frame(r) <= kRoomGridSide_m / 2);
-    // Realistic sizes: 5 to 15 m across (the paper's rooms fit 50 ft grids).
-    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
-    for (const Vec2 v : r.outline) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-    CHECK(std::max(x1 - x0, y1 - y0) >= 5.0);
-    CHECK(std::max(x1 - x0, y1 - y0) <= 15.0);
   }
   for (const Viewpoint& v : w.viewpoints) CHECK(w.find_room(v.room)->contains(v.pose.translation()));
   for (const Task& t : w.tasks) {
@@ -145,9 +142,26 @@ void check_common(const World& w, std::size_t places, std::size_t min_vp, std::s
     if (p.loop && p.path.size() > 2)
       CHECK(corridor_clearance(solids, {p.path.back(), p.path.front()}) >= p.radius_m);
   }
-  // The tour starts at the start pose and visits every room.
+  // The tour starts at the start pose.
   REQUIRE(w.tour.size() >= 2);
   CHECK((w.tour.front() - w.start.translation()).norm() < 1e-9);
+}
+
+// What the two laboratories have in common besides: three rooms of realistic size, 15 tasks,
+// a tour through every room, a place either side of every gateway.
+void check_common(const World& w, std::size_t places, std::size_t min_vp, std::size_t max_vp) {
+  CHECK(w.rooms.size() == 3);
+  CHECK(w.places.size() == places);
+  CHECK(w.tasks.size() == 15);
+  check_drivable(w, min_vp, max_vp);
+  for (const Room& r : w.rooms) {
+    INFO("room " << r.name);
+    // Realistic sizes: 5 to 15 m across (the paper's rooms fit 50 ft grids).
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const Vec2 v : r.outline) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+    CHECK(std::max(x1 - x0, y1 - y0) >= 5.0);
+    CHECK(std::max(x1 - x0, y1 - y0) <= 15.0);
+  }
   std::set<std::string> toured;
   for (std::size_t i = 0; i + 1 < w.tour.size(); ++i)
     for (double f = 0.0; f <= 1.0; f += 0.05)
@@ -169,8 +183,9 @@ void check_common(const World& w, std::size_t places, std::size_t min_vp, std::s
   }
 }
 
-TEST_CASE("the built-in worlds are ncarai and stanford", "[unit]") {
-  CHECK(builtin_world_names() == std::vector<std::string>{"ncarai", "stanford"});
+TEST_CASE("the built-in worlds are the two laboratories and the three test buildings", "[unit]") {
+  CHECK(builtin_world_names() ==
+        std::vector<std::string>{"corridor", "ncarai", "offices", "racks", "stanford"});
 }
 
 TEST_CASE("ncarai: library, office and lounge in a cycle with six places", "[unit]") {
@@ -241,6 +256,112 @@ TEST_CASE("stanford: main lab, lounge and hallway, busy and rearranged", "[unit]
     for (const Furniture& g : after)
       if (f.name == g.name && !(f.pose == g.pose)) ++moved;
   CHECK(moved >= 3);
+}
+
+// Ranges to the laser's reach in 1 degree steps round a pose (headings from the pose's own),
+// from the walls, furniture and closed doors only.
+std::vector<double> surroundings(const Simulator& sim, const Pose2& p) {
+  std::vector<double> r;
+  for (int d = 0; d < 360; ++d) r.push_back(sim.cast(p.translation(), p.theta + deg_to_rad(d), 8.0));
+  return r;
+}
+
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double m = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+TEST_CASE("racks: four identical racks whose six aisle places see the same surroundings", "[unit]") {
+  const World w = load_world("racks");
+  CHECK(w.name == "racks");
+  check_drivable(w, 4, 6);
+  CHECK(w.rooms.size() == 3);
+  CHECK(w.places.size() == 14);
+  CHECK(w.tasks.size() >= 3);
+  CHECK(w.people.size() >= 4);
+  Simulator sim(w, hal::io::default_robot_config(), SimConfig{}, 1);
+  sim.set_people_enabled(false);
+  // Every aisle place sees what aisle1_south sees: the south places as they stand, the north
+  // places turned half round (each aisle is symmetric under a half turn about its centre).
+  const std::vector<double> ref = surroundings(sim, w.find_place("aisle1_south")->pose);
+  for (const char* name : {"aisle1_south", "aisle2_south", "aisle3_south", "aisle1_north", "aisle2_north", "aisle3_north"}) {
+    INFO("place " << name);
+    Pose2 p = w.find_place(name)->pose;
+    if (std::string(name).find("north") != std::string::npos) p.theta = wrap_angle(p.theta + kPi);
+    CHECK(largest_difference(surroundings(sim, p), ref) < 1e-9);
+  }
+  // The middle cross-aisle places are half turns of each other too.
+  CHECK(largest_difference(surroundings(sim, w.find_place("cross_south_2")->pose),
+                           surroundings(sim, w.find_place("cross_north_2")->pose)) < 1e-9);
+}
+
+TEST_CASE("corridor: three rooms end to end, an 18 m stretch without a feature, people standing", "[unit]") {
+  const World w = load_world("corridor");
+  CHECK(w.name == "corridor");
+  check_drivable(w, 4, 6);
+  CHECK(w.rooms.size() == 3);
+  CHECK(w.places.size() == 9);
+  CHECK(w.tasks.size() >= 3);
+  // Along the centre line between x = 18 and 35.5 the walls are 1.2 m away on both sides
+  // wherever one looks straight across: no recess, nothing but a notice board 5 cm proud of
+  // the north wall (under half a grid cell).
+  Simulator sim(w, hal::io::default_robot_config(), SimConfig{}, 1);
+  sim.set_people_enabled(false);
+  for (double x = 18.0; x <= 35.5; x += 0.05) {
+    INFO("x " << x);
+    CHECK(sim.cast({x, 1.2}, kPi / 2, 8.0) == Approx(1.2).margin(0.05));
+    CHECK(sim.cast({x, 1.2}, -kPi / 2, 8.0) == Approx(1.2).margin(1e-9));
+  }
+  // Some people stand still (a path of one point) within 2 m of a place.
+  int standing_near_places = 0;
+  for (const Person& p : w.people) {
+    if (p.path.size() != 1) continue;
+    for (const Place& q : w.places)
+      if ((q.pose.translation() - p.path[0]).norm() < 2.0) {
+        ++standing_near_places;
+        break;
+      }
+  }
+  CHECK(standing_near_places >= 2);
+}
+
+TEST_CASE("offices: a corridor, eight rooms, two look-alike offices, 1 m doorways, 15 tasks", "[unit]") {
+  const World w = load_world("offices");
+  CHECK(w.name == "offices");
+  check_drivable(w, 3, 5);
+  CHECK(w.rooms.size() == 8);
+  CHECK(w.places.size() == 15);
+  CHECK(w.tasks.size() == 15);
+  // Doorways as narrow as the format's documented minimum, 1 m, none narrower.
+  double narrowest = 1e9;
+  for (const Door& d : w.doors) narrowest = std::min(narrowest, d.span.length());
+  CHECK(narrowest == Approx(1.0));
+  // office_b holds office_a's furniture 5 m east, and one piece more.
+  int twins = 0, office_b = 0;
+  for (const Furniture& f : w.furniture) {
+    if (f.name.rfind("office_b_", 0) == 0) ++office_b;
+    if (f.name.rfind("office_a_", 0) != 0) continue;
+    const Furniture* g = nullptr;
+    for (const Furniture& h : w.furniture)
+      if (h.name == "office_b_" + f.name.substr(9)) g = &h;
+    REQUIRE(g);
+    CHECK(g->pose.x == Approx(f.pose.x + 5.0));
+    CHECK(g->pose.y == Approx(f.pose.y));
+    CHECK(g->pose.theta == Approx(f.pose.theta));
+    CHECK(g->length_m == f.length_m);
+    CHECK(g->width_m == f.width_m);
+    ++twins;
+  }
+  CHECK(twins >= 4);
+  CHECK(office_b == twins + 1);
+  // People walk the corridor.
+  int in_corridor = 0;
+  for (const Person& p : w.people) {
+    const Room* r = w.room_at(p.path[0]);
+    in_corridor += r && r->name.rfind("corridor", 0) == 0;
+  }
+  CHECK(in_corridor >= 2);
 }
 
 }  // namespace
