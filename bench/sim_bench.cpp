@@ -35,13 +35,16 @@ void run_ticks(benchmark::State& state, World world, double cell_m = 0.0) {
   state.counters["m_driven"] = s.distance_m;
 }
 
-// The three-room lab (about 270 segments) with two people walking.
-void BM_SimTickThreeRooms(benchmark::State& state) { run_ticks(state, test::three_rooms()); }
+// The three-room lab of tests/data/worlds/three_rooms.toml (about 270 segments) with its
+// three people walking.
+void BM_SimTickThreeRooms(benchmark::State& state) {
+  run_ticks(state, test::fixture_world("three_rooms"));
+}
 BENCHMARK(BM_SimTickThreeRooms);
 
 // The same with other bucket sizes (cm), to choose the default.
 void BM_SimTickCellSize(benchmark::State& state) {
-  run_ticks(state, test::three_rooms(), static_cast<double>(state.range(0)) * 0.01);
+  run_ticks(state, test::fixture_world("three_rooms"), static_cast<double>(state.range(0)) * 0.01);
 }
 BENCHMARK(BM_SimTickCellSize)->Arg(25)->Arg(35)->Arg(70)->Arg(100);
 
@@ -51,7 +54,7 @@ BENCHMARK(BM_SimTickOfficeFloor);
 
 // One ray through the index, for the cost per cast.
 void BM_RayCast(benchmark::State& state) {
-  const World w = test::three_rooms();
+  const World w = test::fixture_world("three_rooms");
   std::vector<Segment> segs = w.walls;
   for (const auto& f : w.furniture)
     for (const auto& s : f.segments()) segs.push_back(s);

@@ -1,16 +1,26 @@
-// Small worlds built in code for the simulator tests, and the helpers that build them
-// (test_buildings.hpp has whole buildings).
+// The test worlds: fixed ones are world files under tests/data/worlds/, loaded with
+// fixture_world(); what a file cannot say is built here in code -- worlds made from a
+// number (wall_world, box_world), and worlds without rooms (a world file needs at least one
+// room with the start inside it) -- with the helpers that build them (test_buildings.hpp
+// has the generated floor plan).
 #pragma once
 
-#include <algorithm>
-#include <cmath>
 #include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "hal/sim/world.hpp"
 
+#ifndef MAGELLAN_SOURCE_DIR
+#error "tests/support needs MAGELLAN_SOURCE_DIR, the source root (a compile definition of magellan_test_support)"
+#endif
+
 namespace magellan::hal::sim::test {
+
+// A fixed test world, from tests/data/worlds/<name>.toml (e.g. "three_rooms").
+inline World fixture_world(const std::string& name) {
+  return load_world(std::string(MAGELLAN_SOURCE_DIR) + "/tests/data/worlds/" + name + ".toml");
+}
 
 inline void add_polyline(World& w, std::initializer_list<Vec2> pts, bool closed = false) {
   const std::vector<Vec2> p(pts);
@@ -21,23 +31,6 @@ inline void add_polyline(World& w, std::initializer_list<Vec2> pts, bool closed 
 // A rectangle of walls [x0, x1] x [y0, y1].
 inline void add_box(World& w, double x0, double y0, double x1, double y1) {
   add_polyline(w, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, true);
-}
-
-// A round pillar as a polygon of n sides.
-inline void add_pillar(World& w, Vec2 c, double r, int n) {
-  for (int i = 0; i < n; ++i) {
-    const double a0 = hal::kTwoPi * i / n, a1 = hal::kTwoPi * (i + 1) / n;
-    w.walls.push_back({c + hal::unit(a0) * r, c + hal::unit(a1) * r});
-  }
-}
-
-inline Furniture furniture(std::string name, Pose2 pose, double length, double width) {
-  Furniture f;
-  f.name = std::move(name);
-  f.pose = pose;
-  f.length_m = length;
-  f.width_m = width;
-  return f;
 }
 
 // Nothing at all: every ray reads max range.

@@ -2,7 +2,7 @@
 
 #include "hal/nomad200_units.hpp"
 #include "tests/support/sim_test_util.hpp"
-#include "tests/support/test_buildings.hpp"
+#include "tests/support/test_worlds.hpp"
 
 using namespace magellan;
 using namespace magellan::hal::sim;
@@ -212,7 +212,7 @@ TEST_CASE("a closed door blocks rays and the robot, an open one does not", "[uni
 }
 
 TEST_CASE("a layout moves furniture: rays hit it at the new place, not the old", "[unit]") {
-  Simulator sim(three_rooms(), robot(), SimConfig{}, 1);
+  Simulator sim(fixture_world("three_rooms"), robot(), SimConfig{}, 1);
   sim.set_people_enabled(false);
   // The lab table at (2.5, 2.5), 1.6 x 0.8: a ray up from (2.5, 1.5) meets its south side.
   CHECK(sim.cast({2.5, 1.5}, hal::kPi / 2, 1.0) == Approx(0.6).margin(1e-9));
@@ -229,7 +229,7 @@ TEST_CASE("a layout moves furniture: rays hit it at the new place, not the old",
   CHECK(sim.cast({9.0, 3.5}, 0.0, 1.5) == Approx(0.7));            // the crate appeared
   // Applying it again changes nothing more; reset restores the taught arrangement.
   sim.apply_layout("rearranged");
-  CHECK(sim.world().furniture.size() == three_rooms().furniture.size());
+  CHECK(sim.world().furniture.size() == fixture_world("three_rooms").furniture.size());
   sim.reset_layout();
   CHECK(sim.cast({2.5, 1.5}, hal::kPi / 2, 1.0) == Approx(0.6).margin(1e-9));
   CHECK_THROWS_WITH(sim.apply_layout("tidy"), Catch::Contains("tidy"));

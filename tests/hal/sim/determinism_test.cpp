@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "tests/support/sim_test_util.hpp"
-#include "tests/support/test_buildings.hpp"
+#include "tests/support/test_worlds.hpp"
 #include "tests/support/wanderer.hpp"
 
 using namespace magellan;
@@ -35,7 +35,7 @@ struct Drive {
 
 Drive drive_stream(std::uint64_t seed, int ticks) {
   const auto r = robot();
-  Simulator sim(three_rooms(), r, default_sim_config(), seed);
+  Simulator sim(fixture_world("three_rooms"), r, default_sim_config(), seed);
   Wanderer driver(r);
   hal::Fnv1a h;
   const Vec2 start = sim.people()[0].position;

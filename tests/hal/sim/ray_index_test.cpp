@@ -5,7 +5,7 @@
 
 #include "hal/rng.hpp"
 #include "hal/sim/ray_index.hpp"
-#include "tests/support/test_buildings.hpp"
+#include "tests/support/test_worlds.hpp"
 
 using namespace magellan;
 using namespace magellan::hal::sim;
@@ -71,7 +71,7 @@ TEST_CASE("the ray index finds exactly the nearest hit a full scan finds", "[uni
 }
 
 TEST_CASE("a ray visits only the buckets on its way", "[unit]") {
-  const World w = test::three_rooms();
+  const World w = test::fixture_world("three_rooms");
   std::vector<Segment> segs = w.walls;
   for (const auto& f : w.furniture)
     for (const auto& s : f.segments()) segs.push_back(s);
