@@ -149,35 +149,7 @@ SearchStatus GlobalSearch::step(std::int64_t budget) {
         finish_expansion();
         continue;
       }
-      // Children split the parent's block at the block size of the level below.
-      const int half = stored_->block(parent_.level - 1);
-      Node c;
-      c.k = parent_.k;
-      c.level = parent_.level - 1;
-      c.x = (child_ & 1) ? parent_.x + half : parent_.x;
-      c.ex = (child_ & 1) ? parent_.ex : std::min(parent_.x + half, parent_.ex);
-      c.y = (child_ >> 1) ? parent_.y + half : parent_.y;
-      c.ey = (child_ >> 1) ? parent_.ey : std::min(parent_.y + half, parent_.ey);
-      bool valid = c.x < c.ex && c.y < c.ey;
-      if (valid && phase_ == Phase::kRunnerUp)
-        valid = c.level == 0 ? leaf_distinct(c) : !node_inside_best(c);
-      if (valid) {
-        if (c.level == 0 && leaf(c) != kUnseen) {
-          c.bound = leaf(c);
-        } else {
-          if (used == budget) break;
-          c.bound = fast_score(*rec_, c.k, *stored_, c.level, c.x, c.y, request_.metric);
-          ++used, ++fast_evaluations_;
-          if (c.level == 0) leaf(c) = c.bound;
-        }
-        if (c.level == 0) {
-          if (phase_ == Phase::kBest && c.bound > best_.bound) best_ = c;
-          if (phase_ == Phase::kRunnerUp && c.bound > runner_.bound) runner_ = c;
-        }
-      }
-      children_[child_] = c;
-      child_valid_[child_] = valid;
-      ++child_;
+      if (!expand_child(budget, used)) break;
       continue;
     }
     if (!stack_.empty()) {
@@ -210,6 +182,38 @@ SearchStatus GlobalSearch::step(std::int64_t budget) {
   }
   spent_ += used;
   return status_;
+}
+
+bool GlobalSearch::expand_child(std::int64_t budget, std::int64_t& used) {
+  // Children split the parent's block at the block size of the level below.
+  const int half = stored_->block(parent_.level - 1);
+  Node c;
+  c.k = parent_.k;
+  c.level = parent_.level - 1;
+  c.x = (child_ & 1) ? parent_.x + half : parent_.x;
+  c.ex = (child_ & 1) ? parent_.ex : std::min(parent_.x + half, parent_.ex);
+  c.y = (child_ >> 1) ? parent_.y + half : parent_.y;
+  c.ey = (child_ >> 1) ? parent_.ey : std::min(parent_.y + half, parent_.ey);
+  bool valid = c.x < c.ex && c.y < c.ey;
+  if (valid && phase_ == Phase::kRunnerUp) valid = c.level == 0 ? leaf_distinct(c) : !node_inside_best(c);
+  if (valid) {
+    if (c.level == 0 && leaf(c) != kUnseen) {
+      c.bound = leaf(c);
+    } else {
+      if (used == budget) return false;
+      c.bound = fast_score(*rec_, c.k, *stored_, c.level, c.x, c.y, request_.metric);
+      ++used, ++fast_evaluations_;
+      if (c.level == 0) leaf(c) = c.bound;
+    }
+    if (c.level == 0) {
+      if (phase_ == Phase::kBest && c.bound > best_.bound) best_ = c;
+      if (phase_ == Phase::kRunnerUp && c.bound > runner_.bound) runner_ = c;
+    }
+  }
+  children_[child_] = c;
+  child_valid_[child_] = valid;
+  ++child_;
+  return true;
 }
 
 void GlobalSearch::finish_expansion() {

@@ -110,6 +110,9 @@ class GlobalSearch {
     return leaves_[(static_cast<std::size_t>(n.k) * side_ + (n.x - lo_x_)) * side_ + (n.y - lo_y_)];
   }
   void begin_tree(Phase phase);
+  // Scores the next child of the node being expanded; false (nothing done) when the budget is
+  // spent.
+  bool expand_child(std::int64_t budget, std::int64_t& used);
   void finish_expansion();
   void end_tree();
   void finish();
