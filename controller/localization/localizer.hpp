@@ -36,11 +36,9 @@ struct LocalizerOptions {
   // Registrations rejected in a row (weak, ambiguous or failed) after which the next one
   // searches the recovery bounds (RegistrationOptions::recovery_climb); 0: never.
   int recovery_after = 3;
-  // Sensor models of the short-term grids. Laser and IR only by default: grids with the sonar
-  // ring of a moving robot (wide arcs, specular echoes) registered badly against the swept
-  // room grids (`magellan localize --distance 1000`, seed 1: mean error over 20 in on both
-  // worlds with sonar, under 3 in without); sonar stays
-  // selectable.
+  // Sensor models of the short-term grids. Laser and IR only by default: the sonar ring of a
+  // moving robot (wide arcs, specular echoes) registers badly against the swept room grids
+  // (docs/localization.md); sonar stays selectable.
   grid::SensorFuserOptions fusion = laser_and_ir();
   // Before registration, short-term cells with less evidence than this (|log-odds - prior|,
   // 100 per nat) are set back to the prior, so that they do not score: a moving robot's
@@ -59,16 +57,13 @@ struct LocalizerOptions {
   // Learn the encoders' translation scale from accepted corrections: the component of each
   // correction along the way travelled since the previous one, over that distance, nudges
   // the scale by this gain (0: off). A wheel a few per cent larger than nominal makes every
-  // stretch without a good registration (a corridor, a crowd) drift by as many per cent.
-  // `magellan localize --distance 1000`, seeds 1-5, 0.05 against 0: mean error 1.5 against
-  // 2.3 in on ncarai, 2.5 against 2.6 in on stanford (better in four runs of five there).
+  // stretch without a good registration (a corridor, a crowd) drift by as many per cent
+  // (docs/localization.md gives the error with and without).
   double scale_gain = 0.05;
   double max_scale_error = 0.1;  // the scale stays within 1 -+ this
   // Fuse accepted short-term grids into the room grid (`magellan localize --adapt on`). Off
-  // by default: over 1000 m, ten seeds, it changes the errors by no more than the seeds do
-  // (Stanford mean 1.70 against 1.72 in unchanged, 1.83 against 1.84 in with the furniture
-  // moved; ncarai 1.44 against 1.45 in), so the taught map is not rewritten unasked
-  // (README, "Continuous localization").
+  // by default: it changes the error by no more than the seeds do (docs/localization.md), so
+  // the taught map is not rewritten unasked.
   bool adapt_map = false;
   MapAdaptationOptions adaptation;
 };

@@ -33,9 +33,8 @@ struct MapAdaptationOptions {
   // grids overlap, and a person standing still is in all of them). A pass that agrees with
   // the map clears the cell's votes. So a person has to stand in the same spot for several
   // metres of the robot's travel to enter the map, and a moved table enters after five
-  // passes. Three let in more of the disagreement between the sonar-taught maps and the
-  // laser's short-term grids on an unchanged layout (Stanford, 1000 m, ten seeds: 216 state
-  // changes per run with three, 122 with five).
+  // passes (fewer let in the sonar-taught maps' disagreement with the laser's short-term
+  // grids on an unchanged layout: docs/localization.md).
   int persist_passes = 5;
   double vote_spacing_m = 2.0;
   // Whether cells the taught map never sensed may become known. Off: adaptation corrects what

@@ -69,9 +69,9 @@ struct RegistrationOptions {
   // accept the bounded offset as a partial correction towards the better match instead of
   // rejecting it as ambiguous. Off by default: in a corridor the score keeps rising along the
   // corridor beyond the bound with the pose a couple of inches off, and the partial
-  // corrections pushed it off by 7 in at a time (Stanford hallway, measured: five-seed mean
-  // 2.54 in with it, 2.18 in without); the widened recovery search after rejections in a row
-  // (LocalizerOptions::recovery_after) is what brings a large error back.
+  // corrections push it off by inches at a time (docs/localization.md); the widened recovery
+  // search after rejections in a row (LocalizerOptions::recovery_after) brings a large error
+  // back instead.
   bool accept_at_bound = false;
   // After centring, the score is sampled at whole-cell translations around the best (at its
   // rotation), out to profile_cells or the search bound, whichever is larger. An axis is flat
