@@ -20,10 +20,28 @@ HillClimbOptions paper_recognition_options() {
   return o;
 }
 
+namespace {
+// The k-th highest of values (k >= 1), or -1 when there are fewer.
+int kth_highest(std::span<const int> values, std::size_t k) {
+  int best[16];
+  std::size_t n = 0;
+  for (const int v : values) {
+    std::size_t at = 0;
+    while (at < n && best[at] >= v) ++at;
+    if (at >= k) continue;
+    if (n < k) ++n;
+    for (std::size_t i = n - 1; i > at; --i) best[i] = best[i - 1];
+    best[at] = v;
+  }
+  return n < k ? -1 : best[k - 1];
+}
+}  // namespace
+
 void check(const MultiGridSearchOptions& o, const base::OptionCheck& c) {
   c.nested("search", o.search);
   c.nested("paper", o.paper);
   c.range("max_grids", o.max_grids, 1, 1 << 16);
+  c.range("candidates", o.candidates, 2, 16);
   c.range("probe_roots", o.probe_roots, 0, 1 << 16);
   c.range("place_margin_cap", o.place_margin_cap, 1, 1 << 24);
 }
@@ -37,13 +55,15 @@ MultiGridSearch::MultiGridSearch(const MultiGridSearchOptions& options, int angl
   lattice_ = base::FixedVector<int>(n);
   probes_ = base::FixedVector<int>(n);
   order_ = base::FixedVector<int>(n);
+  top_ = base::FixedVector<int>(static_cast<std::size_t>(options_.candidates));
+  lattice_transform_ = base::FixedVector<CellTransform>(n);
 }
 
 bool MultiGridSearch::begin(std::span<const PooledGrid* const> stored, bool need_blocks) {
   status_ = SearchStatus::kIdle;
   stored_.clear();
   lattice_.clear();
-  best_ = second_ = -1;
+  top_.clear();
   winner_ = MatchResult{};
   evaluations_ = 0;
   next_ = 0;
@@ -57,10 +77,11 @@ bool MultiGridSearch::begin(std::span<const PooledGrid* const> stored, bool need
   stored_.assign(stored.begin(), stored.end());
   lattice_.assign(stored.size(), -1);
   probes_.assign(stored.size(), -1);
+  lattice_transform_.assign(stored.size(), CellTransform{});
   order_.resize(stored.size());
   for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<int>(i);
   probe_floor_ = -1;
-  probing_ = !paper_ && options_.probe_roots > 0 && stored.size() >= 3;
+  probing_ = !paper_ && options_.probe_roots > 0 && stored.size() > top_.capacity();
   status_ = stored_.empty() ? SearchStatus::kDone : SearchStatus::kRunning;
   if (!stored_.empty()) start_next();
   return true;
@@ -87,9 +108,10 @@ bool MultiGridSearch::start_paper(const grid::EvidenceGrid& rec,
 }
 
 int MultiGridSearch::place_margin() const {
-  if (best_ < 0) return 0;
-  if (second_ < 0) return stored_.size() > 1 ? options_.place_margin_cap : lattice_[best_];
-  return std::min(lattice_[best_] - lattice_[second_], options_.place_margin_cap);
+  const int best = best_index(), second = second_index();
+  if (best < 0) return 0;
+  if (second < 0) return stored_.size() > 1 ? options_.place_margin_cap : lattice_[best];
+  return std::min(lattice_[best] - lattice_[second], options_.place_margin_cap);
 }
 
 // Begins the search of grid next_ (or the winner's full search once every grid is done).
@@ -106,17 +128,18 @@ void MultiGridSearch::start_next() {
   }
   if (next_ == static_cast<int>(stored_.size())) {
     final_ = true;
-    search_.start(*rec_, *stored_[best_], GlobalSearch::Request{metric_});
+    search_.start(*rec_, *stored_[best_index()], GlobalSearch::Request{metric_});
     return;
   }
   GlobalSearch::Request r{metric_};
   r.best_only = true;
-  // Ties go to the grid taught first, so a grid before the second best may still take its
+  // Ties go to the grid taught first, so a grid before the last candidate may still take its
   // place with an equal score.
   const int g = order_[next_];
-  const int second = second_ >= 0 ? lattice_[second_] - (g < second_ ? 1 : 0) : -1;
-  const int capped = best_ >= 0 ? lattice_[best_] - options_.place_margin_cap : -1;
-  r.floor_score = std::max({second, probe_floor_, capped});
+  const int last = top_.full() ? top_.back() : -1;
+  const int kth = last >= 0 ? lattice_[last] - (g < last ? 1 : 0) : -1;
+  const int capped = top_.empty() ? -1 : lattice_[top_[0]] - options_.place_margin_cap;
+  r.floor_score = std::max({kth, probe_floor_, capped});
   search_.start(*rec_, *stored_[g], r);
 }
 
@@ -124,14 +147,17 @@ bool MultiGridSearch::beats(int g, int h) const {
   return h < 0 || lattice_[g] > lattice_[h] || (lattice_[g] == lattice_[h] && g < h);
 }
 
-void MultiGridSearch::record(int score) {
+void MultiGridSearch::record(int score, const CellTransform& t) {
   const int g = order_[next_];
   lattice_[g] = score;
-  if (beats(g, best_)) {
-    second_ = best_, best_ = g;
-  } else if (beats(g, second_)) {
-    second_ = g;
-  }
+  lattice_transform_[g] = t;
+  // Insert g among the best, keeping them sorted; the last falls off when there are too many.
+  std::size_t at = 0;
+  while (at < top_.size() && !beats(g, top_[at])) ++at;
+  if (at == top_.capacity()) return;
+  if (top_.full()) top_.pop_back();
+  top_.push_back(g);
+  for (std::size_t i = top_.size() - 1; i > at; --i) std::swap(top_[i], top_[i - 1]);
 }
 
 SearchStatus MultiGridSearch::step(std::int64_t budget) {
@@ -143,8 +169,8 @@ SearchStatus MultiGridSearch::step(std::int64_t budget) {
       used += hill_.evaluations() - before;
       if (s != SearchStatus::kDone) break;
       evaluations_ += hill_.evaluations();
-      record(hill_.result().score);
-      if (best_ == order_[next_]) winner_ = hill_.result();
+      record(hill_.result().score, hill_.result().transform);
+      if (best_index() == order_[next_]) winner_ = hill_.result();
       if (++next_ == static_cast<int>(stored_.size()))
         status_ = SearchStatus::kDone;
       else
@@ -159,14 +185,9 @@ SearchStatus MultiGridSearch::step(std::int64_t budget) {
     if (probing_) {
       probes_[next_] = search_.lattice_score();
       if (++next_ == static_cast<int>(stored_.size())) {
-        // At least two grids score this much or more (their probes did), so a grid that
-        // cannot reach it is not among the two best.
-        int top = -1, second = -1;
-        for (const int p : probes_) {
-          if (p > top) second = top, top = p;
-          else if (p > second) second = p;
-        }
-        probe_floor_ = second - 1;
+        // At least `candidates` grids score this much or more (their probes did), so a grid
+        // that cannot reach it is not among the candidates.
+        probe_floor_ = kth_highest(probes_.view(), top_.capacity()) - 1;
         probing_ = false;
         next_ = 0;
         // Highest probe first: the two best grids are likely scanned first, and their exact
@@ -184,8 +205,8 @@ SearchStatus MultiGridSearch::step(std::int64_t budget) {
       status_ = SearchStatus::kDone;
       break;
     }
-    // Grids that fell below the floor keep -1: they are not among the two best.
-    if (!search_.below_floor()) record(search_.lattice_score());
+    // Grids that fell below the floor keep -1: they are not among the candidates.
+    if (!search_.below_floor()) record(search_.lattice_score(), search_.result().transform);
     ++next_;
     start_next();
   }
@@ -200,8 +221,7 @@ std::uint64_t MultiGridSearch::progress_hash() const {
   h.add(final_);
   h.add(evaluations_);
   h.add(paper_ ? hill_.evaluations() : search_.evaluations_so_far());
-  h.add(best_);
-  h.add(second_);
+  for (const int g : top_) h.add(g);
   return h.value();
 }
 

@@ -32,9 +32,13 @@ struct MultiGridSearchOptions {
   GlobalSearchOptions search;  // start(): per grid window, runner-up neighbourhood, refinement
   HillClimbOptions paper = paper_recognition_options();  // start_paper(): the climb per grid
   int max_grids = 256;  // capacity: stored grids one recognition can take
-  // With three grids or more, each is first probed (GlobalSearch::Request::probe_roots) for a
-  // lower bound of its best score. The second-highest bound is a floor no grid below it can be
-  // among the two best, so scanning prunes at it from the first grid on. 0 = no probes.
+  // How many of the best grids get exact lattice scores and transforms: the candidates an
+  // ambiguous answer lists (at least the two that the place margin needs).
+  int candidates = 4;
+  // With more grids than candidates, each is first probed (GlobalSearch::Request::probe_roots)
+  // for a lower bound of its best score. The candidates-th highest bound is a floor no grid
+  // below it can be among the candidates, so scanning prunes at it from the first grid on.
+  // 0 = no probes.
   int probe_roots = 8;
   // Place margins are exact up to this many cells and reported as this beyond it: once a grid
   // scores this far above the rest, they are pruned at best - cap rather than searched for
@@ -64,8 +68,12 @@ class MultiGridSearch {
   SearchStatus step(std::int64_t budget);
   SearchStatus status() const { return status_; }
 
-  int best_index() const { return best_; }      // -1 when there are no grids
-  int second_index() const { return second_; }  // -1 when there is one grid
+  int best_index() const { return top_.empty() ? -1 : top_[0]; }       // -1: no grids
+  int second_index() const { return top_.size() < 2 ? -1 : top_[1]; }  // -1: one grid
+  // The best grids, best first (at most `candidates`, each within place_margin_cap of the
+  // best), with their exact lattice scores and transforms.
+  std::span<const int> candidates() const { return top_.view(); }
+  const CellTransform& lattice_transform(int i) const { return lattice_transform_[i]; }
   // The winner's full result (refined transform, runner-up heading within the winner).
   const MatchResult& best() const { return winner_; }
   // Lattice score of grid i when it is one of the two best (the second only while within the
@@ -82,7 +90,7 @@ class MultiGridSearch {
 
  private:
   bool begin(std::span<const PooledGrid* const> stored, bool need_blocks);
-  void record(int score);         // the scanned grid order_[next_] scored `score`
+  void record(int score, const CellTransform& t);  // grid order_[next_] scored `score` at t
   bool beats(int g, int h) const;  // grid g ranks above grid h (-1: none)
   void start_next();
 
@@ -98,12 +106,13 @@ class MultiGridSearch {
   Metric metric_ = Metric::kThreeState;
   SearchStatus status_ = SearchStatus::kIdle;
   bool probing_ = false;  // the probes are running (grid next_)
-  int probe_floor_ = -1;  // second-highest probe score - 1
+  int probe_floor_ = -1;  // candidates-th highest probe score - 1
   base::FixedVector<int> probes_;
   base::FixedVector<int> order_;  // grids in scanning order (teaching order, or by probe once probed)
   int next_ = 0;        // grid being scanned; == size once the winner's full search runs
   bool final_ = false;  // the winner's full search is running
-  int best_ = -1, second_ = -1;
+  base::FixedVector<int> top_;  // the best grids so far, best first
+  base::FixedVector<CellTransform> lattice_transform_;
   MatchResult winner_;
   std::int64_t evaluations_ = 0;
 };
