@@ -32,6 +32,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(SQLiteCpp REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 include(cmake/embed.cmake)
 include(cmake/include_view.cmake)

@@ -29,6 +29,7 @@ struct RecognizeArgs {
   std::string mode = "global";
   std::string matcher = "fast";
   std::string people = "on";
+  std::string prior = "none";
   std::uint64_t seed = 1;
   double offset_m = 0.5;
   std::string json;
@@ -36,22 +37,38 @@ struct RecognizeArgs {
   std::string db = "magellan.db";
 };
 
+using host::sim::Outcome;
+
 // The figures of a set of trials.
 struct Figures {
-  int n = 0, correct = 0, right_place = 0, unknown = 0, ambiguous = 0;
+  int n = 0;
+  int outcomes[static_cast<int>(Outcome::kNoPlaces) + 1] = {};
+  int best_right = 0;      // trials whose best place is the right one, whatever the status
+  int along_covered = 0;   // ... whose error along the least certain axis is within its half-width
+  int flat = 0;            // ... reported flat along it (a corridor)
+  int resolved = 0;        // ambiguous answers the prior resolved
+  int resolved_right = 0;  // ... to the right place
   Summary trans, rot, match_ms, evaluations, sweep_s;
-  double rate() const { return n ? static_cast<double>(correct) / n : 0.0; }
+  int count(Outcome o) const { return outcomes[static_cast<int>(o)]; }
+  double rate() const { return n ? static_cast<double>(count(Outcome::kCorrect)) / n : 0.0; }
+  // Recognized with the right place (whatever the pose error): the errors are over these.
+  int right_place() const { return count(Outcome::kCorrect) + count(Outcome::kPoseOff); }
+  int ambiguous() const { return count(Outcome::kAmbiguousWithTruth) + count(Outcome::kAmbiguousWithoutTruth); }
 };
 
 Figures figures_of(const std::vector<Trial>& trials) {
   Figures f;
   std::vector<double> te, re, ms, ev, sw;
   for (const Trial& t : trials) {
-    f.correct += t.correct;
-    f.right_place += t.right_place;
-    f.unknown += t.status == RecognitionStatus::kUnknown;
-    f.ambiguous += t.status == RecognitionStatus::kAmbiguous;
+    ++f.outcomes[static_cast<int>(t.outcome)];
     if (t.right_place) {
+      ++f.best_right;
+      f.along_covered += t.along_covered;
+      f.flat += t.result.uncertainty.flat;
+    }
+    f.resolved += t.result.resolved_by_prior;
+    f.resolved_right += t.result.resolved_by_prior && t.right_place;
+    if (t.right_place && t.status == RecognitionStatus::kRecognized) {
       te.push_back(t.trans_err_m);
       re.push_back(t.rot_err_deg);
     }
@@ -71,7 +88,7 @@ Figures figures_of(const std::vector<Trial>& trials) {
 void print(const RecognizeArgs& a, const hal::sim::World& world, const host::sim::TeachReport& taught,
            const Figures& f) {
   std::cout << "magellan recognize: world " << world.name << ", mode " << a.mode << ", matcher "
-            << a.matcher << ", people " << a.people << ", seed " << a.seed << "\n"
+            << a.matcher << ", prior " << a.prior << ", people " << a.people << ", seed " << a.seed << "\n"
             << (taught.viewpoints > 0
                     ? "taught " + std::to_string(taught.rooms) + " rooms from " +
                           std::to_string(taught.viewpoints) + " viewpoints and " +
@@ -91,9 +108,23 @@ void print(const RecognizeArgs& a, const hal::sim::World& world, const host::sim
   row("evaluations", f.evaluations, 1.0, 0);
   row("sweep, simulated s", f.sweep_s, 1.0, 1);
   std::cout << t.render() << '\n';
-  std::cout << "correct " << f.correct << " / " << f.n << " (" << fixed(100.0 * f.rate(), 1)
-            << " %): right place " << f.right_place << ", answered unknown " << f.unknown
-            << ", ambiguous " << f.ambiguous << "\n";
+  host::Table o({"answer", "trials", "share"});
+  auto out = [&](const std::string& name, int k) {
+    o.row({name, std::to_string(k), fixed(f.n ? 100.0 * k / f.n : 0.0, 1) + " %"});
+  };
+  out("correct (right place, within 6 in and 3 deg)", f.count(Outcome::kCorrect));
+  out("right place, pose farther off", f.count(Outcome::kPoseOff));
+  out("WRONG PLACE (recognized)", f.count(Outcome::kWrongPlace));
+  out("ambiguous, right place among the candidates", f.count(Outcome::kAmbiguousWithTruth));
+  out("ambiguous, right place not among them", f.count(Outcome::kAmbiguousWithoutTruth));
+  out("unknown", f.count(Outcome::kUnknown));
+  if (a.prior != "none") out("look-alikes resolved by the prior (of those, right place: " + std::to_string(f.resolved_right) + ")", f.resolved);
+  std::cout << o.render() << '\n';
+  std::cout << "best place right in " << f.best_right << " trials: error along the least certain axis within the reported half-width in "
+            << f.along_covered << " (" << fixed(f.best_right ? 100.0 * f.along_covered / f.best_right : 0.0, 1)
+            << " %), flat along it (a corridor) in " << f.flat << "\n";
+  std::cout << "correct " << f.count(Outcome::kCorrect) << " / " << f.n << " (" << fixed(100.0 * f.rate(), 1)
+            << " %), wrong place " << f.count(Outcome::kWrongPlace) << "\n";
 }
 
 void write_json(const RecognizeArgs& a, const hal::sim::World& world, const Figures& f) {
@@ -101,12 +132,22 @@ void write_json(const RecognizeArgs& a, const hal::sim::World& world, const Figu
                 {"mode", a.mode},
                 {"matcher", a.matcher},
                 {"people", a.people},
+                {"prior", a.prior},
                 {"seed", static_cast<std::int64_t>(a.seed)},
                 {"trials", f.n},
-                {"correct", f.correct},
-                {"right_place", f.right_place},
-                {"unknown", f.unknown},
-                {"ambiguous", f.ambiguous},
+                {"correct", f.count(Outcome::kCorrect)},
+                {"right_place", f.right_place()},
+                {"pose_off", f.count(Outcome::kPoseOff)},
+                {"wrong_place", f.count(Outcome::kWrongPlace)},
+                {"ambiguous", f.ambiguous()},
+                {"ambiguous_with_truth", f.count(Outcome::kAmbiguousWithTruth)},
+                {"ambiguous_without_truth", f.count(Outcome::kAmbiguousWithoutTruth)},
+                {"unknown", f.count(Outcome::kUnknown)},
+                {"best_place_right", f.best_right},
+                {"uncertainty_along_covered", f.along_covered},
+                {"flat_answers", f.flat},
+                {"resolved_by_prior", f.resolved},
+                {"resolved_by_prior_right_place", f.resolved_right},
                 {"success_rate", f.rate()},
                 {"trans_err_m", host::summary_json(f.trans)},
                 {"rot_err_deg", host::summary_json(f.rot)},
@@ -122,7 +163,10 @@ void write_csv(const std::string& path, const std::vector<Trial>& trials) {
   std::ofstream f(path);
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "trial,place,true_x_m,true_y_m,true_theta_deg,answer,status,x_m,y_m,theta_deg,"
-       "trans_err_in,rot_err_deg,correct,score,margin,match_ms,evaluations\n";
+       "trans_err_in,rot_err_deg,correct,outcome,ambiguity,score,margin,match_ms,evaluations,place_margin,pose_margin,"
+       "agreement,known,runner_up,runner_up_score,distinct_best_runner,distinct_runner_best,"
+       "deficit_best_runner,closest,deficit_closest,unc_major_in,unc_minor_in,unc_direction_deg,unc_theta_deg,flat,"
+       "err_along_in,err_across_in,uncertainty_covers,candidates\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
     const Trial& t = trials[i];
     f << i + 1 << ',' << t.place << ',' << t.truth.x << ',' << t.truth.y << ','
@@ -130,7 +174,18 @@ void write_csv(const std::string& path, const std::vector<Trial>& trials) {
       << controller::recognition::to_string(t.status) << ',' << t.estimate.x << ','
       << t.estimate.y << ',' << hal::rad_to_deg(t.estimate.theta) << ','
       << t.trans_err_m * kInchesPerMetre << ',' << t.rot_err_deg << ',' << t.correct << ','
-      << t.score << ',' << t.margin << ',' << t.match_ms << ',' << t.evaluations << '\n';
+      << host::sim::to_string(t.outcome) << ',' << controller::recognition::to_string(t.result.ambiguity) << ','
+      << t.score << ',' << t.margin << ',' << t.match_ms << ',' << t.evaluations << ','
+      << t.result.place_margin << ',' << t.result.pose_margin << ',' << t.result.agreement << ','
+      << t.result.known << ',' << (t.candidates.size() > 1 ? t.candidates[1] : "") << ','
+      << (t.result.candidate_count > 1 ? t.result.candidates[1].score : -1) << ','
+      << t.distinct_best_runner << ',' << t.distinct_runner_best << ',' << t.deficit_best_runner << ',' << t.closest << ','
+      << t.deficit_closest << ',' << t.result.uncertainty.major_m * kInchesPerMetre << ','
+      << t.result.uncertainty.minor_m * kInchesPerMetre << ',' << hal::rad_to_deg(t.result.uncertainty.major_direction_rad) << ','
+      << hal::rad_to_deg(t.result.uncertainty.theta_rad) << ',' << t.result.uncertainty.flat << ','
+      << t.err_along_m * kInchesPerMetre << ',' << t.err_across_m * kInchesPerMetre << ',' << t.uncertainty_covers << ',';
+    for (std::size_t k = 0; k < t.candidates.size(); ++k) f << (k ? ";" : "") << t.candidates[k];
+    f << '\n';
   }
   if (!f) throw std::runtime_error("error writing " + path);
   std::cout << "wrote " << path << '\n';
@@ -153,7 +208,13 @@ void run_recognize(const RecognizeArgs& a) {
   std::vector<Trial> trials;
   {
     host::Progress progress("recognizing", static_cast<std::uint64_t>(a.trials));
-    trials = host::sim::run_trials(simulator, loop, {a.trials, a.mode == "global", a.offset_m, a.seed},
+    host::sim::TrialOptions o;
+    o.trials = a.trials;
+    o.global = a.mode == "global";
+    o.offset_m = a.offset_m;
+    o.seed = a.seed;
+    o.pose_prior = a.prior == "odometry";
+    trials = host::sim::run_trials(simulator, loop, o,
                                    [&](int done) { progress.update(static_cast<std::uint64_t>(done)); });
   }
 
@@ -180,6 +241,11 @@ void add_recognize_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"paper", "fast"}));
   cmd->add_option("--people", args->people, "People walking through during teaching and trials")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
+  cmd->add_option("--prior", args->prior,
+                  "odometry: before each trial the robot is told a pose near the truth (0.25 m and 3 deg "
+                  "of odometry error), and an ambiguous answer among look-alike places resolves to the "
+                  "candidate consistent with it; none: no context")
+      ->capture_default_str()->check(CLI::IsMember({"none", "odometry"}));
   cmd->add_option("--seed", args->seed, "Seed of the simulator and of the trial poses")->capture_default_str();
   cmd->add_option("--offset", args->offset_m, "Largest distance of a trial pose from the place centre, m")
       ->capture_default_str()->check(CLI::Range(0.0, 3.0));

@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "hal/io/robot_config_file.hpp"
+#include "host/look_alikes.hpp"
 #include "host/map_database.hpp"
 #include "host/report.hpp"
 #include "host/sim/teaching.hpp"
@@ -49,6 +50,17 @@ void print(const TeachArgs& a, const hal::sim::World& world, const controller::m
                 fixed(p.pose_in_room.y, 3), fixed(hal::rad_to_deg(p.pose_in_room.theta), 1), cell_counts(p.grid)});
   }
   std::cout << places.render() << '\n';
+  const double alias = controller::recognition::RecognizerOptions{}.alias_distinctness;
+  const auto groups = host::look_alike_groups(map, alias);
+  std::cout << "look-alike places (under " << fixed(alias, 2)
+            << " of either's evidence unexplained by the other; recognition among them needs context): "
+            << (groups.empty() ? "none" : std::to_string(groups.size()) + " group" + (groups.size() > 1 ? "s" : "")) << '\n';
+  for (const auto& g : groups) {
+    std::string line;
+    for (const auto& n : g) line += (line.empty() ? "  " : ", ") + n;
+    std::cout << line << '\n';
+  }
+  std::cout << '\n';
   std::cout << rep.links << " directed links, " << rep.transforms << " room transforms; "
             << fixed(rep.sweep_seconds_mean, 1) << " s simulated per sweep, "
             << fixed(rep.simulated_seconds, 0) << " s in all\n"

@@ -9,4 +9,6 @@ endforeach()
 add_library(magellan_controller STATIC ${controller_sources})
 list(TRANSFORM controller_dirs PREPEND controller/)
 magellan_include_view(magellan_controller ${controller_dirs})
-target_link_libraries(magellan_controller PUBLIC magellan_hal)
+# Eigen: fixed-size matrices only (least-squares fits, covariances), so the tick stays
+# allocation-free.
+target_link_libraries(magellan_controller PUBLIC magellan_hal Eigen3::Eigen)

@@ -10,6 +10,7 @@
 #include "storage/map_store.hpp"
 #include "storage/network_store.hpp"
 #include "storage/run_store.hpp"
+#include "storage/similarity_store.hpp"
 
 namespace magellan::host {
 
@@ -59,8 +60,12 @@ bool load_taught_map(const std::string& db_path, const MapExpectation& expected,
                                "another file, or teach again with --replace");
   }
   const std::vector<storage::LinkRecord> links = storage::NetworkStore(db).read_links();
+  const std::vector<storage::PlaceSimilarity> similarity = storage::SimilarityStore(db).read_all();
   try {
-    ctl.load([&](controller::map::WorldMap& map) { storage::load_map(m, links, map); });
+    ctl.load([&](controller::map::WorldMap& map) {
+      storage::load_map(m, links, map);
+      storage::load_similarity(similarity, map);
+    });
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(db_path + ": " + e.what());
   }
@@ -91,6 +96,10 @@ void TeachingWriter::on_event(const Event& e, const controller::core::Controller
     storage::Batch batch(impl_->db);
     impl_->maps.write_room(room_record(map.room(v->room)));
     batch.commit();
+  } else if (const auto* s = e.get<controller::core::PlaceSimilarityUpdated>()) {
+    storage::Batch batch(impl_->db);
+    storage::SimilarityStore(impl_->db).write(storage::similarity_of(map, s->place));
+    batch.commit();
   } else if (const auto* t = e.get<PlaceTaught>()) {
     const controller::map::Place& p = map.place(t->place);
     const controller::map::Room& room = map.room(p.room);
@@ -112,6 +121,9 @@ void TeachingWriter::finish(const controller::core::Controller& ctl) {
   for (const auto& t : m.transforms) impl_->maps.write_transform(t);
   storage::NetworkStore net(impl_->db);
   for (const storage::LinkRecord& l : storage::links_of(ctl.map())) net.upsert_link(l);
+  storage::SimilarityStore similarity(impl_->db);
+  for (const controller::map::PlaceId p : controller::map::places(ctl.map()))
+    similarity.write(storage::similarity_of(ctl.map(), p));
   batch.commit();
 }
 
@@ -144,6 +156,9 @@ void save_taught_map(const std::string& db_path, bool replace, const RunInfo& ru
   maps.replace_all(storage::to_record(ctl.map()));
   storage::NetworkStore net(db);
   for (const storage::LinkRecord& l : storage::links_of(ctl.map())) net.upsert_link(l);
+  storage::SimilarityStore similarity(db);
+  for (const controller::map::PlaceId p : controller::map::places(ctl.map()))
+    similarity.write(storage::similarity_of(ctl.map(), p));
   batch.commit();
 }
 

@@ -120,6 +120,26 @@ void check_contents(Checker& c, SQLite::Database& db) {
         [](SQLite::Statement& q) { return q.getColumn(0).getString(); });
     c.counted("links", bad, "ok");
   });
+  c.run("place similarity", [&] {
+    // Constraints hold each row in range; what they cannot: at most the 8 kept per place,
+    // ranks 0.. without gaps and in score order, finite transforms.
+    const int bad = c.faults_from(
+        db,
+        "SELECT 'place ''' || p.name || ''' has ' || count(*) || ' similarity rows, more than the 8 kept' "
+        "FROM place_similarity s JOIN places p ON p.id = s.place_id GROUP BY s.place_id HAVING count(*) > 8 "
+        "UNION ALL SELECT 'place ''' || p.name || ''': similarity ranks are not 0 to ' || (count(*) - 1) "
+        "FROM place_similarity s JOIN places p ON p.id = s.place_id GROUP BY s.place_id "
+        "HAVING max(s.rank) <> count(*) - 1 "
+        "UNION ALL SELECT 'similarity of ''' || p.name || ''' to ''' || o.name || ''': ranked above a "
+        "more alike place' FROM place_similarity s JOIN places p ON p.id = s.place_id "
+        "JOIN places o ON o.id = s.other_id WHERE EXISTS (SELECT 1 FROM place_similarity t "
+        "WHERE t.place_id = s.place_id AND t.rank < s.rank AND t.score < s.score) "
+        "UNION ALL SELECT 'similarity of ''' || p.name || ''' to ''' || o.name || ''': the transform is "
+        "not a finite pose within the grid' FROM place_similarity s JOIN places p ON p.id = s.place_id "
+        "JOIN places o ON o.id = s.other_id WHERE NOT (abs(s.x_m) <= 1000 AND abs(s.y_m) <= 1000)",
+        [](SQLite::Statement& q) { return q.getColumn(0).getString(); });
+    c.counted("place similarity", bad, "ok");
+  });
   c.run("grid checksums", [&] {
     SQLite::Statement q(db,
                         "SELECT g.id, o.owner, g.encoding, g.version, g.width, g.height, g.data, "
@@ -146,12 +166,13 @@ void check_contents(Checker& c, SQLite::Database& db) {
     SQLite::Statement q(db,
                         "SELECT (SELECT count(*) FROM rooms), (SELECT count(*) FROM places), "
                         "(SELECT count(*) FROM links), (SELECT count(*) FROM link_events), "
-                        "(SELECT count(*) FROM runs)");
+                        "(SELECT count(*) FROM runs), (SELECT count(*) FROM place_similarity)");
     q.executeStep();
     c.item("contents", true,
            q.getColumn(0).getString() + " rooms, " + q.getColumn(1).getString() + " places, " +
                q.getColumn(2).getString() + " links, " + q.getColumn(3).getString() +
-               " link events, " + q.getColumn(4).getString() + " runs");
+               " link events, " + q.getColumn(4).getString() + " runs, " +
+               q.getColumn(5).getString() + " place comparisons");
   });
 }
 

@@ -94,4 +94,30 @@ void load_map(const MapRecord& m, const std::vector<LinkRecord>& links, cm::Worl
   }
 }
 
+PlaceSimilarity similarity_of(const cm::WorldMap& map, cm::PlaceId place) {
+  const cm::Place& p = map.place(place);
+  PlaceSimilarity out{std::string(p.name.view()), p.similarity_complete, {}};
+  for (int i = 0; i < p.similar_count; ++i) {
+    const cm::Similarity& s = p.similar[static_cast<std::size_t>(i)];
+    out.similar.push_back(SimilarityRecord{out.place, std::string(map.place(s.other).name.view()), s.score,
+                                           s.self_score, s.known, s.transform});
+  }
+  return out;
+}
+
+void load_similarity(const std::vector<PlaceSimilarity>& stored, cm::WorldMap& map) {
+  for (const PlaceSimilarity& ps : stored) {
+    const cm::PlaceId p = map.find_place(ps.place);
+    if (!p.valid()) throw std::invalid_argument("similarity of place '" + ps.place + "': no such place");
+    map.clear_similarity(p);
+    for (const SimilarityRecord& r : ps.similar) {
+      const cm::PlaceId o = map.find_place(r.other);
+      if (!o.valid()) throw std::invalid_argument("similarity of place '" + ps.place + "' to '" + r.other + "': no such place");
+      map.set_similarity(p, cm::Similarity{o, r.score, r.self_score, r.known, r.transform});
+    }
+    // A stored list holds at most what the map keeps; a longer one was not complete for it.
+    map.set_similarity_complete(p, ps.complete);
+  }
+}
+
 }  // namespace magellan::storage

@@ -6,6 +6,7 @@
 #include "controller/map/world_map.hpp"
 #include "storage/map_store.hpp"
 #include "storage/records.hpp"
+#include "storage/similarity_store.hpp"
 
 namespace magellan::storage {
 
@@ -17,6 +18,12 @@ void load_grid(const GridRecord& record, controller::grid::EvidenceGrid& grid, c
 
 MapRecord to_record(const controller::map::WorldMap& map);
 std::vector<LinkRecord> links_of(const controller::map::WorldMap& map);
+
+// A place's comparisons with the other places, as stored.
+PlaceSimilarity similarity_of(const controller::map::WorldMap& map, controller::map::PlaceId place);
+// Writes stored comparisons into a map whose places are loaded; throws std::invalid_argument
+// naming a place the map lacks.
+void load_similarity(const std::vector<PlaceSimilarity>& stored, controller::map::WorldMap& map);
 
 // Loads rooms, places, transforms and links into an empty map. Throws std::invalid_argument
 // naming what does not fit (capacity, grid geometry, unknown names).

@@ -140,12 +140,48 @@ FROM grids g
 ORDER BY g.id;
 )sql";
 
+// Version 2: look-alike places (storage/similarity_store.hpp). For each place its most alike
+// others, ranked; a place in place_similarity_complete has been compared with every other.
+constexpr const char* kSchemaV2 = R"sql(
+CREATE TABLE place_similarity (
+  place_id   INTEGER NOT NULL REFERENCES places (id) ON DELETE CASCADE,
+  other_id   INTEGER NOT NULL REFERENCES places (id) ON DELETE CASCADE,
+  rank       INTEGER NOT NULL CHECK (rank >= 0),  -- 0: the most alike
+  score      INTEGER NOT NULL CHECK (score >= 0),
+  self_score INTEGER NOT NULL CHECK (self_score > 0 AND score <= self_score),
+  known      INTEGER NOT NULL CHECK (known BETWEEN 0 AND self_score),
+  x_m        REAL    NOT NULL,
+  y_m        REAL    NOT NULL,
+  theta_rad  REAL    NOT NULL CHECK (theta_rad BETWEEN -3.14159265358979324 AND 3.14159265358979324),
+  PRIMARY KEY (place_id, other_id),
+  UNIQUE (place_id, rank),
+  CHECK (place_id <> other_id)
+) STRICT;
+CREATE INDEX place_similarity_other ON place_similarity (other_id);
+
+CREATE TABLE place_similarity_complete (
+  place_id INTEGER PRIMARY KEY REFERENCES places (id) ON DELETE CASCADE
+) STRICT;
+
+-- Distinctness: the share of the place's known cells that the other place's grid
+-- contradicts or lacks at its best alignment (0: a twin).
+CREATE VIEW place_similarity_by_name AS
+SELECT p.name AS place, o.name AS other, s.rank,
+       round(1.0 * (s.self_score - s.score) / max(s.known, 1), 3) AS distinctness,
+       s.score, s.self_score, s.known
+FROM place_similarity s
+JOIN places p ON p.id = s.place_id
+JOIN places o ON o.id = s.other_id
+ORDER BY p.name, s.rank;
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& migrations() {
   static const std::vector<Migration> list = {
       {"rooms, room transforms, grids, places, links, link events, runs, recognition results",
        kSchemaV1},
+      {"look-alike places: place_similarity, place_similarity_complete", kSchemaV2},
   };
   return list;
 }

@@ -30,12 +30,16 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
            match::GlobalSearch::required_block(options.recognition.search.search.window_cells)),
       scratch_grid_(options.grid),
       recognizer_(options.recognition, options.max_places, options.grid.width, options.grid.height),
+      similarity_(options.recognition.rotations, options.recognition.search.search, options.max_places,
+                  options.grid.width, options.grid.height),
       localizer_(options.localization, options.short_term_grids, options.grid, robot) {}
 
 void Controller::load(const std::function<void(map::WorldMap&)>& fill) {
   if (snap_.ticks > 0) throw std::logic_error("a map can only be loaded before the first tick");
   fill(map_);
   for (const PlaceId p : map::places(map_)) map_.place_grid_changed(p);
+  similarity_.stale_where_incomplete(map_);  // comparisons the store did not hold
+  snap_.similarity_pending = similarity_.pending();
 }
 
 bool Controller::submit(const Command& command) { return inbox_.push(command); }
@@ -266,15 +270,19 @@ void Controller::finish_sweep() {
       if (!place.valid()) return reject(sweep_command_, why);
       map_.place(place).grid.copy_from(scratch_grid_);
       map_.place_grid_changed(place);
+      similarity_.place_changed(place, map_.place_count());
       emit(sweep_command_.id, Severity::kInfo,
            PlaceTaught{place, room, sweep_frame_, map_.place(place).name});
       break;
     }
     case SweepPurpose::kRecognition: {
       const Recognize& m = *sweep_command_.get<Recognize>();
+      recognition::PosePrior prior;
+      if (m.use_pose_prior && snap_.active_room.valid())
+        prior = {true, snap_.active_room, sweep_frame_, m.prior_sigma_m, prior.sigma_rad};
       recognizer_.start(scratch_grid_, map_,
-                        m.use_heading_prior ? std::optional<double>(m.heading_prior_rad)
-                                            : std::nullopt);
+                        m.use_heading_prior ? std::optional<double>(m.heading_prior_rad) : std::nullopt,
+                        prior);
       snap_.activity = Activity::kRecognizing;
       snap_.job_work = 0;
       snap_.job_ticks = 0;
@@ -364,6 +372,13 @@ void Controller::learn_translation_scale(const hal::Pose2& before, const hal::Po
   odometry_.set_translation_scale(std::clamp(s, 1.0 - lo.max_scale_error, 1.0 + lo.max_scale_error));
 }
 
+void Controller::step_similarity() {
+  // Only in ticks whose budget no other job needs: recognition and registration come first.
+  if (!similarity_.pending() || snap_.activity == Activity::kRecognizing || localizer_.registering()) return;
+  const PlaceId done = similarity_.step(map_, opt_.job_budget_per_tick);
+  if (done.valid()) emit(0, Severity::kInfo, PlaceSimilarityUpdated{done});
+}
+
 hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   hal::CommandFrame out;
   out.timestamp_us = frame.timestamp_us;
@@ -388,6 +403,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
         motion_.mode() == motion::MotionMode::kDriving)
       v.turret_radps = std::clamp(scan, -robot_.base.max_turret_radps, robot_.base.max_turret_radps);
   }
+  step_similarity();
   out.translation_mps = v.translation_mps;
   out.steering_radps = v.steering_radps;
   out.turret_radps = v.turret_radps;
@@ -399,6 +415,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   snap_.short_term_grids_live = localizer_.live_grids();
   snap_.registrations_accepted = localizer_.stats().accepted;
   snap_.registrations_rejected = localizer_.stats().rejected;
+  snap_.similarity_pending = similarity_.pending();
   return out;
 }
 

@@ -27,6 +27,7 @@
 #include "controller/motion/odometry.hpp"
 #include "controller/motion/sweep.hpp"
 #include "controller/recognition/recognizer.hpp"
+#include "controller/recognition/similarity_job.hpp"
 #include "hal/frames.hpp"
 #include "hal/robot_config.hpp"
 
@@ -65,6 +66,9 @@ struct Snapshot {
   std::uint64_t registrations_rejected = 0;
   int short_term_grids_live = 0;
   double translation_scale = 1.0;  // the encoders' translation scale learned so far
+  // Look-alike places: comparisons of place grids still to make (recognition asks for a
+  // larger lead between alike places once they are made).
+  bool similarity_pending = false;
 };
 
 class Controller {
@@ -120,6 +124,8 @@ class Controller {
   void finish_sweep();
   void step_recognition(hal::CommandFrame& out);
   void step_motion(const hal::SensorFrame& frame, motion::Velocities* v);
+  // Compares place grids (look-alike places) with the work this tick has left.
+  void step_similarity();
   // Redefines the encoders to `pose` (its heading on the encoders' resolution) and returns
   // the pose defined. A definition from outside localization (source given) resets the
   // short-term grids and is reported; a correction (no source) is not.
@@ -143,6 +149,7 @@ class Controller {
   map::WorldMap map_;
   grid::EvidenceGrid scratch_grid_;  // place being taught, or the recognition grid
   recognition::Recognizer recognizer_;
+  recognition::SimilarityJob similarity_;
   localization::Localizer localizer_;
   struct {
     double distance = 0.0;  // odometry distance at the last accepted correction

@@ -4,7 +4,7 @@ namespace magellan::controller::core {
 
 static_assert(std::variant_size_v<CommandBody> == static_cast<std::size_t>(CommandType::kAddLink) + 1,
               "CommandType lists CommandBody's alternatives in order");
-static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kLinkAdded) + 1,
+static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kPlaceSimilarityUpdated) + 1,
               "EventType lists EventBody's alternatives in order");
 static_assert(std::is_trivially_copyable_v<Command>, "commands are plain data");
 static_assert(std::is_trivially_copyable_v<Event>, "events are plain data");
@@ -70,6 +70,7 @@ const char* to_string(EventType t) {
     case EventType::kRegistrationRejected: return "registration rejected";
     case EventType::kRoomTransformSet: return "room transform set";
     case EventType::kLinkAdded: return "link added";
+    case EventType::kPlaceSimilarityUpdated: return "place similarity updated";
   }
   return "?";
 }
@@ -91,6 +92,9 @@ Command teach_place(std::string_view place, std::string_view room, std::uint32_t
   return {id, TeachPlace{Name(place), Name(room)}};
 }
 Command recognize(bool apply, std::uint32_t id) { return {id, Recognize{false, 0.0, apply}}; }
+Command recognize_with_pose_prior(double sigma_m, bool apply, std::uint32_t id) {
+  return {id, Recognize{false, 0.0, apply, true, sigma_m}};
+}
 Command recognize_with_heading(double heading_prior_rad, bool apply, std::uint32_t id) {
   return {id, Recognize{true, heading_prior_rad, apply}};
 }

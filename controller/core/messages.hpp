@@ -65,6 +65,11 @@ struct Recognize {
   bool use_heading_prior = false;
   double heading_prior_rad = 0.0;
   bool apply = false;
+  // The pose the robot believes it has (odometry in the active room) is a prior: an
+  // ambiguous answer among look-alike places resolves to the one candidate within 3 sigma of
+  // it (paper 2.3's robot always had this context).
+  bool use_pose_prior = false;
+  double prior_sigma_m = 0.5;
 };
 // The rigid transform taking coordinates in room `from`'s frame to room `to`'s frame, as
 // measured at teaching time (both rooms known).
@@ -109,6 +114,8 @@ Command add_room_viewpoint(std::string_view room, std::uint32_t id = 0);
 Command teach_place(std::string_view place, std::string_view room, std::uint32_t id = 0);
 // Recognition over 360 deg (no prior).
 Command recognize(bool apply = false, std::uint32_t id = 0);
+// Recognition over 360 deg with the pose the robot believes it has as a prior.
+Command recognize_with_pose_prior(double sigma_m, bool apply = false, std::uint32_t id = 0);
 // Recognition with the heading known (paper 2.3, footnote 3).
 Command recognize_with_heading(double heading_prior_rad, bool apply = false, std::uint32_t id = 0);
 Command set_room_transform(std::string_view from, std::string_view to, const hal::Pose2& from_to,
@@ -204,6 +211,11 @@ struct PoseCorrected {
 struct RegistrationRejected {
   localization::RegistrationResult registration;
 };
+// Place `place`'s comparisons with every other place are complete (map::Place::similar):
+// its most alike places and how alike.
+struct PlaceSimilarityUpdated {
+  PlaceId place;
+};
 // The map gained (or changed) the transform between two rooms.
 struct RoomTransformSet {
   RoomId from;
@@ -219,13 +231,14 @@ struct LinkAdded {
 
 using EventBody = std::variant<GoalReached, GoalFailed, Bumped, PoseDefined, ViewpointAdded,
                                PlaceTaught, Recognized, RoomChanged, SweepFailed, CommandRejected,
-                               PoseCorrected, RegistrationRejected, RoomTransformSet, LinkAdded>;
+                               PoseCorrected, RegistrationRejected, RoomTransformSet, LinkAdded,
+                               PlaceSimilarityUpdated>;
 
 // The kinds of event, in the order of EventBody's alternatives.
 enum class EventType : std::uint8_t {
   kGoalReached, kGoalFailed, kBumped, kPoseDefined, kViewpointAdded, kPlaceTaught, kRecognized,
   kRoomChanged, kSweepFailed, kCommandRejected, kPoseCorrected, kRegistrationRejected,
-  kRoomTransformSet, kLinkAdded,
+  kRoomTransformSet, kLinkAdded, kPlaceSimilarityUpdated,
 };
 const char* to_string(EventType t);
 

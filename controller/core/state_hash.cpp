@@ -36,6 +36,8 @@ void add(hal::Fnv1a& h, const Command& c) {
           h.add(m.use_heading_prior);
           h.add(m.heading_prior_rad);
           h.add(m.apply);
+          h.add(m.use_pose_prior);
+          h.add(m.prior_sigma_m);
         } else if constexpr (std::is_same_v<T, SetRoomTransform>) {
           add(h, m.from);
           add(h, m.to);
@@ -71,6 +73,7 @@ std::uint64_t Controller::state_hash() const {
   add(h, sweep_command_);
   h.add(sonar_gate_.state_hash());
   h.add(recognizer_.state_hash());
+  h.add(similarity_.state_hash());
   h.add(pending_apply_);
   h.add(applied_pose_);
   // What it knows: the map, the grid being built, continuous localization.

@@ -87,6 +87,8 @@ PlaceId WorldMap::add_place(std::string_view name, RoomId room, const hal::Pose2
   p.room = room;
   p.pose_in_room = pose;
   p.grid.clear();
+  p.similar_count = 0;
+  p.similarity_complete = false;
   return PlaceId(place_count_++);
 }
 
@@ -124,6 +126,35 @@ std::optional<hal::Pose2> WorldMap::room_transform(RoomId a, RoomId b) const {
   return std::nullopt;
 }
 
+std::optional<hal::Pose2> WorldMap::transform_between(RoomId a, RoomId b) const {
+  if (!a.valid() || !b.valid() || a.value >= room_count_ || b.value >= room_count_) return std::nullopt;
+  if (a == b) return hal::Pose2{};
+  // Breadth first over the rooms (at most 64): to[r] maps a's frame into r's.
+  constexpr int kMax = 64;
+  std::array<hal::Pose2, kMax> to{};
+  std::array<bool, kMax> seen{};
+  std::array<int, kMax> queue{};
+  int head = 0, tail = 0;
+  queue[tail++] = a.value;
+  seen[static_cast<std::size_t>(a.value)] = true;
+  while (head < tail) {
+    const int r = queue[head++];
+    for (int i = 0; i < transform_count_; ++i) {
+      const RoomTransform& t = transforms_[i];
+      int next = -1;
+      hal::Pose2 step;
+      if (t.from.value == r) next = t.to.value, step = t.from_to;
+      else if (t.to.value == r) next = t.from.value, step = t.from_to.inverse();
+      if (next < 0 || seen[static_cast<std::size_t>(next)]) continue;
+      seen[static_cast<std::size_t>(next)] = true;
+      to[static_cast<std::size_t>(next)] = step * to[static_cast<std::size_t>(r)];
+      if (next == b.value) return to[static_cast<std::size_t>(next)];
+      queue[tail++] = next;
+    }
+  }
+  return std::nullopt;
+}
+
 LinkId WorldMap::add_link(PlaceId from, PlaceId to, double confidence, Refusal* why) {
   *why = Refusal::kNone;
   if (!from.valid() || !to.valid() || from.value >= place_count_ || to.value >= place_count_)
@@ -145,6 +176,39 @@ LinkId WorldMap::add_link(PlaceId from, PlaceId to, double confidence, Refusal* 
   return LinkId(link_count_++);
 }
 
+void WorldMap::set_similarity(PlaceId place, const Similarity& s) {
+  Place& p = places_[place.slot()];
+  // Remove an older entry for the same place, then insert by score (ties: teaching order).
+  int n = 0;
+  for (int i = 0; i < p.similar_count; ++i)
+    if (p.similar[i].other != s.other) p.similar[n++] = p.similar[i];
+  p.similar_count = n;
+  int at = 0;
+  while (at < n && (p.similar[at].score > s.score ||
+                    (p.similar[at].score == s.score && p.similar[at].other < s.other)))
+    ++at;
+  if (at >= kSimilarPlacesKept) return;
+  if (p.similar_count < kSimilarPlacesKept) ++p.similar_count;
+  for (int i = p.similar_count - 1; i > at; --i) p.similar[i] = p.similar[i - 1];
+  p.similar[at] = s;
+}
+
+void WorldMap::forget_similarity(PlaceId other) {
+  for (int k = 0; k < place_count_; ++k) {
+    Place& p = places_[k];
+    int n = 0;
+    for (int i = 0; i < p.similar_count; ++i)
+      if (p.similar[i].other != other) p.similar[n++] = p.similar[i];
+    if (n != p.similar_count) p.similarity_complete = false;
+    p.similar_count = n;
+  }
+}
+
+void WorldMap::clear_similarity(PlaceId place) {
+  places_[place.slot()].similar_count = 0;
+  places_[place.slot()].similarity_complete = false;
+}
+
 std::uint64_t WorldMap::state_hash() const {
   hal::Fnv1a h;
   for (int i = 0; i < room_count_; ++i) {
@@ -161,6 +225,16 @@ std::uint64_t WorldMap::state_hash() const {
     h.add(p.pose_in_room.y);
     h.add(p.pose_in_room.theta);
     h.add(p.grid.state_hash());
+    h.add(p.similar_count);
+    h.add(p.similarity_complete);
+    for (int i = 0; i < p.similar_count; ++i) {
+      const Similarity& x = p.similar[i];
+      h.add(x.other.value);
+      h.add(x.score);
+      h.add(x.self_score);
+      h.add(x.known);
+      h.add(x.transform);
+    }
   }
   for (int i = 0; i < transform_count_; ++i) {
     const RoomTransform& t = transforms_[i];

@@ -4,6 +4,7 @@
 // adding beyond a capacity is refused with a reason, never grown.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -29,12 +30,46 @@ struct Room {
   bool mapped = false;      // the grid holds a map: swept here, or loaded from storage
 };
 
+// How alike another place's grid is to this place's (paper 2.3's score, between the places
+// themselves): this place's grid matched against `other`'s over 360 deg and the recognition
+// window, as a recognition grid swept here would be.
+struct Similarity {
+  PlaceId other;
+  int score = 0;       // best lattice score (three-state cells) against other's grid
+  int self_score = 0;  // this grid against itself: every cell agrees
+  int known = 0;       // known (swept) cells of this grid
+  hal::Pose2 transform;  // this grid's frame in other's grid frame at that score
+
+  // Cells of this grid that `other` contradicts or lacks at its best alignment, as a share
+  // of this grid's known cells: 0 for a twin, near 1 for a place with nothing in common. A
+  // recognition here can beat `other` by at most about self_score - score cells.
+  double distinctness() const {
+    return known > 0 ? static_cast<double>(self_score - score) / known : 1.0;
+  }
+};
+
+// The places most alike to one place, most alike first.
+inline constexpr int kSimilarPlacesKept = 8;
+
 struct Place {
   Name name;
   RoomId room;
   hal::Pose2 pose_in_room;   // centre and heading of the place grid in the room frame
   grid::EvidenceGrid grid;   // centred on the place, axes along its heading
   match::PooledGrid pooled;  // the grid as max-pooled bit planes for global search
+  // The kSimilarPlacesKept places most alike (most alike first), and whether every other
+  // place has been compared: a place missing from a complete list is less alike than all of
+  // them.
+  std::array<Similarity, kSimilarPlacesKept> similar{};
+  int similar_count = 0;
+  bool similarity_complete = false;
+
+  // This place's similarity to `other`, if it is among the kept ones.
+  const Similarity* similarity_to(PlaceId other) const {
+    for (int i = 0; i < similar_count; ++i)
+      if (similar[i].other == other) return &similar[i];
+    return nullptr;
+  }
 };
 
 struct RoomTransform {
@@ -89,6 +124,15 @@ class WorldMap {
   bool set_room_transform(RoomId from, RoomId to, const hal::Pose2& from_to, Refusal* why);
   LinkId add_link(PlaceId from, PlaceId to, double confidence, Refusal* why);
 
+  // Records how alike `other` is to `place` (keeping the most alike kSimilarPlacesKept), or
+  // forgets every comparison with `other` (its grid changed), or clears a place's list.
+  void set_similarity(PlaceId place, const Similarity& s);
+  void forget_similarity(PlaceId other);
+  void clear_similarity(PlaceId place);
+  void set_similarity_complete(PlaceId place, bool complete) {
+    places_[place.slot()].similarity_complete = complete;
+  }
+
   // Rebuilds a place's pooled planes after its grid changed.
   void place_grid_changed(PlaceId place) {
     places_[place.slot()].pooled.prepare(places_[place.slot()].grid);
@@ -111,6 +155,9 @@ class WorldMap {
   const RoomTransform& transform(int i) const { return transforms_[static_cast<std::size_t>(i)]; }
   // The transform from room a's frame into room b's, if known (either direction stored).
   std::optional<hal::Pose2> room_transform(RoomId a, RoomId b) const;
+  // The same through any chain of stored transforms (rooms joined through others), the
+  // shortest chain first; a room to itself is the identity.
+  std::optional<hal::Pose2> transform_between(RoomId a, RoomId b) const;
 
   // Hash of names, poses, transforms, links and grid contents.
   std::uint64_t state_hash() const;

@@ -8,6 +8,7 @@
 // The result never depends on how the work was sliced.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -17,6 +18,7 @@
 #include "controller/map/world_map.hpp"
 #include "controller/match/multi_grid_search.hpp"
 #include "controller/match/rotated_grid_set.hpp"
+#include "controller/recognition/pose_uncertainty.hpp"
 
 namespace magellan::controller::recognition {
 
@@ -45,6 +47,22 @@ struct RecognizerOptions {
   // Score lead of the best place over the next place, and of the best pose over a distinct
   // pose of the same place, below which the answer is "ambiguous" (cells).
   int min_margin = 25;
+  // Look-alike places (map::Similarity, measured at teaching): two places whose grids match
+  // so well that the share of either's evidence the other lacks or contradicts is below this
+  // cannot be told apart by a sweep -- a person in the way, a sonar echo or a teaching
+  // artefact decides between them, and margins of hundreds of cells arise from that alone
+  // (docs/recognition.md) -- so an answer among them is ambiguous and lists them, whatever
+  // the margin. Between the most alike places of the two built-in labs (0.52 and up) and the
+  // look-alikes of the test worlds (0.45 and below).
+  double alias_distinctness = 0.5;
+  // A candidate less alike than that, but whose evidence the best place still explains for
+  // the most part (its distinctness from the best below this), is told apart only by a sweep
+  // that explains most of what it saw: below similar_min_agreement the answer is ambiguous
+  // (a person in front of the sensors, docs/recognition.md).
+  double similar_distinctness = 0.6;
+  double similar_min_agreement = 0.75;
+  // How well each axis of the answer's pose is pinned (covariance, flat axes).
+  PoseUncertaintyOptions uncertainty;
   // Fast matcher given a heading prior: headings searched either side of it (the paper's
   // +-5 deg, and a degree more for the refinement to settle in).
   double prior_window_rad = hal::deg_to_rad(6.0);
@@ -61,6 +79,29 @@ struct PlaceScore {
   int score = -1;
 };
 
+// Most candidates an answer lists (the best places, best first, then their look-alikes).
+inline constexpr int kMaxCandidates = 6;
+
+// One of the places the recognition grid matched best, with its lattice score and the pose
+// the robot would have there (the best one's refined).
+struct Candidate {
+  base::PlaceId place;
+  base::RoomId room;
+  int score = -1;  // lattice score; -1 for a look-alike the search did not score exactly
+  hal::Pose2 pose_in_room;
+  bool look_alike = false;  // a look-alike of the best place (alias_distinctness)
+};
+
+// Why an answer is ambiguous.
+enum class Ambiguity : std::uint8_t {
+  kNone = 0,
+  kPlaceMargin = 1,  // another place scores within min_margin of the best
+  kPoseMargin = 2,   // another heading in the best place does
+  kLookAlike = 3,    // the best place has look-alikes (alias_distinctness)
+  kWeakEvidence = 4, // similar places, and the sweep explains too little to choose
+};
+const char* to_string(Ambiguity a);
+
 struct RecognitionResult {
   RecognitionStatus status = RecognitionStatus::kNoPlaces;
   base::PlaceId place;          // best place
@@ -73,6 +114,27 @@ struct RecognitionResult {
   int margin = 0;              // the smaller of the two: how clear the answer is
   double agreement = 0.0;       // fraction of the recognition grid's known cells that agree
   std::int64_t evaluations = 0; // all places, all kinds
+  int known = 0;                // known cells of the recognition grid
+  Ambiguity ambiguity = Ambiguity::kNone;
+  // The answer was ambiguous and the pose prior chose the one consistent candidate: place,
+  // room and pose_in_room are that candidate's.
+  bool resolved_by_prior = false;
+  // How well the pose is pinned along each axis, in the room frame (flat: a corridor).
+  PoseUncertainty uncertainty;
+  // The best places, best first (the first is `place`); for an ambiguous answer, those the
+  // robot may be at.
+  std::array<Candidate, kMaxCandidates> candidates{};
+  int candidate_count = 0;
+};
+
+// Where the robot believes it is (the last place and odometry since): with it an ambiguous
+// answer resolves to the one candidate consistent with it.
+struct PosePrior {
+  bool known = false;
+  base::RoomId room;
+  hal::Pose2 pose;        // in that room's frame
+  double sigma_m = 0.5;   // translation uncertainty; candidates within 3 sigma are consistent
+  double sigma_rad = 0.26;  // heading uncertainty (15 deg); within 3 sigma
 };
 
 class Recognizer {
@@ -85,8 +147,10 @@ class Recognizer {
   // heading_prior_rad, when known: expected rotation of the recognition grid relative to the
   // place grids. The paper matcher starts there (at 0 without one); the fast matcher then
   // searches only within prior_window_rad of it (all 360 deg without one).
+  // With a pose prior, an ambiguous answer with exactly one candidate consistent with it is
+  // resolved to that candidate (resolved_by_prior).
   void start(const grid::EvidenceGrid& rec, const map::WorldMap& map,
-             std::optional<double> heading_prior_rad);
+             std::optional<double> heading_prior_rad, const PosePrior& pose_prior = {});
   // Spends at most `budget` work units (match evaluations, rotated copies).
   match::SearchStatus step(std::int64_t budget);
   match::SearchStatus status() const { return status_; }
@@ -99,6 +163,14 @@ class Recognizer {
 
  private:
   void finish();
+  void list_candidates(double resolution);
+  // Adds the best place's look-alikes to the candidates; true when it has any.
+  bool list_look_alikes();
+  // Whether a place similar to the best (similar_distinctness) is among the candidates.
+  bool similar_candidate() const;
+  // An ambiguous answer with exactly one candidate within the prior's gate becomes that one.
+  void resolve_with_prior();
+  void add_look_alike(base::PlaceId other, const hal::Pose2& best_in_other);
 
   RecognizerOptions options_;
   match::RotatedGridSet rotated_;
@@ -111,6 +183,7 @@ class Recognizer {
   match::SearchStatus status_ = match::SearchStatus::kIdle;
   std::int64_t rotation_work_ = 0;
   RecognitionResult result_;
+  PosePrior prior_;
 };
 
 }  // namespace magellan::controller::recognition

@@ -15,6 +15,36 @@ using controller::core::Event;
 using controller::core::Recognized;
 using controller::recognition::RecognitionStatus;
 
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::kCorrect: return "correct";
+    case Outcome::kPoseOff: return "pose_off";
+    case Outcome::kWrongPlace: return "wrong_place";
+    case Outcome::kAmbiguousWithTruth: return "ambiguous_with_truth";
+    case Outcome::kAmbiguousWithoutTruth: return "ambiguous_without_truth";
+    case Outcome::kUnknown: return "unknown";
+    case Outcome::kNoPlaces: return "no_places";
+  }
+  return "?";
+}
+
+namespace {
+Outcome judge(const Trial& t) {
+  const bool close = t.trans_err_m <= controller::base::inches(6) && t.rot_err_deg <= 3.0;
+  switch (t.status) {
+    case RecognitionStatus::kRecognized:
+      return !t.right_place ? Outcome::kWrongPlace : close ? Outcome::kCorrect : Outcome::kPoseOff;
+    case RecognitionStatus::kAmbiguous:
+      for (const std::string& c : t.candidates)
+        if (c == t.place) return Outcome::kAmbiguousWithTruth;
+      return Outcome::kAmbiguousWithoutTruth;
+    case RecognitionStatus::kUnknown: return Outcome::kUnknown;
+    case RecognitionStatus::kNoPlaces: return Outcome::kNoPlaces;
+  }
+  return Outcome::kNoPlaces;
+}
+}  // namespace
+
 hal::Pose2 trial_pose(const hal::sim::World& w, const hal::sim::Place& p, double offset, bool global,
                       hal::Rng& rng) {
   const auto solids = hal::sim::solid_segments(w, hal::sim::arranged_furniture(w, nullptr));
@@ -34,12 +64,14 @@ hal::Pose2 trial_pose(const hal::sim::World& w, const hal::sim::Place& p, double
 namespace {
 
 // Sweeps and recognizes where the robot stands; returns the Recognized event.
-Recognized recognize_here(RunLoop& loop, bool global, int trial, double* match_seconds) {
+Recognized recognize_here(RunLoop& loop, const TrialOptions& o, int trial, double* match_seconds) {
   controller::core::Controller& ctl = loop.controller();
   // Paper mode: the heading is known to +-5 deg, so the place grids (taught at the place's
   // heading) are expected unrotated.
   const auto id = static_cast<std::uint32_t>(trial);
-  ctl.submit(global ? command::recognize(false, id) : command::recognize_with_heading(0.0, false, id));
+  ctl.submit(o.pose_prior ? command::recognize_with_pose_prior(o.prior_sigma_m, false, id)
+             : o.global   ? command::recognize(false, id)
+                          : command::recognize_with_heading(0.0, false, id));
   bool done = false;
   Recognized result;
   bool recognizing = false;
@@ -66,13 +98,20 @@ std::vector<Trial> run_trials(hal::sim::Simulator& sim, RunLoop& loop, const Tri
   const hal::sim::World& world = sim.world();
   const controller::core::Controller& ctl = loop.controller();
   hal::Rng rng(o.seed ^ 0x5EC0A11EDull);
+  hal::Rng odometry(o.seed ^ 0x0D0E7E4ull);  // the priors' errors, apart from the trial poses
   std::vector<Trial> trials;
   for (int i = 0; i < o.trials; ++i) {
     const hal::sim::Place& place = world.places[rng.below(world.places.size())];
     put_down(sim, trial_pose(world, place, o.offset_m, o.global, rng));
+    if (o.pose_prior) {
+      const hal::Pose2 truth = to_room_frame(world, place.room, sim.truth().pose);
+      const hal::Pose2 prior{truth.x + odometry.normal(0.0, o.prior_error_m), truth.y + odometry.normal(0.0, o.prior_error_m),
+                             hal::wrap_angle(truth.theta + hal::deg_to_rad(odometry.normal(0.0, o.prior_error_deg)))};
+      loop.controller().submit(command::set_pose(prior, place.room));
+    }
     Trial t;
     double match_seconds = 0.0;
-    const Recognized r = recognize_here(loop, o.global, i + 1, &match_seconds);
+    const Recognized r = recognize_here(loop, o, i + 1, &match_seconds);
     t.match_ms = match_seconds * 1e3;
     t.sweep_s = ctl.snapshot().sweep_ticks * ctl.robot().period_s();
     t.evaluations = static_cast<double>(ctl.snapshot().last_recognition.evaluations);
@@ -84,15 +123,39 @@ std::vector<Trial> run_trials(hal::sim::Simulator& sim, RunLoop& loop, const Tri
     t.truth = to_room_frame(world, place.room, sim.truth().pose);
     t.score = r.result.score;
     t.margin = r.result.margin;
+    t.result = r.result;
+    for (int k = 0; k < r.result.candidate_count; ++k)
+      t.candidates.emplace_back(ctl.map().place(r.result.candidates[static_cast<std::size_t>(k)].place).name.view());
+    if (r.result.place.valid() && ctl.map().place(r.result.place).similar_count > 0) {
+      const auto& s = ctl.map().place(r.result.place).similar[0];
+      t.closest = ctl.map().place(s.other).name.view();
+      t.deficit_closest = s.self_score - s.score;
+    }
+    if (r.result.candidate_count >= 2) {
+      const controller::map::PlaceId b = r.result.candidates[0].place, c = r.result.candidates[1].place;
+      if (const auto* s = ctl.map().place(b).similarity_to(c)) {
+        t.distinct_best_runner = s->distinctness();
+        t.deficit_best_runner = s->self_score - s->score;
+      }
+      if (const auto* s = ctl.map().place(c).similarity_to(b)) t.distinct_runner_best = s->distinctness();
+    }
     if (got) {
       t.answer = got->name;
       t.estimate = r.pose;
       const hal::Pose2 truth_room = to_room_frame(world, got->room, sim.truth().pose);
       t.trans_err_m = std::hypot(r.pose.x - truth_room.x, r.pose.y - truth_room.y);
       t.rot_err_deg = std::abs(hal::rad_to_deg(hal::wrap_angle(r.pose.theta - truth_room.theta)));
+      const controller::recognition::PoseUncertainty& u = r.result.uncertainty;
+      const hal::Vec2 e{r.pose.x - truth_room.x, r.pose.y - truth_room.y};
+      const hal::Vec2 axis = hal::unit(u.major_direction_rad);
+      t.err_along_m = e.x * axis.x + e.y * axis.y;
+      t.err_across_m = -e.x * axis.y + e.y * axis.x;
+      t.along_covered = u.valid && std::abs(t.err_along_m) <= u.major_m;
+      t.uncertainty_covers = u.valid && std::abs(t.err_along_m) <= u.major_m && std::abs(t.err_across_m) <= std::max(u.minor_m, 1e-9) &&
+                             hal::deg_to_rad(t.rot_err_deg) <= u.theta_rad;
     }
-    t.correct = t.right_place && t.status == RecognitionStatus::kRecognized &&
-                t.trans_err_m <= controller::base::inches(6) && t.rot_err_deg <= 3.0;
+    t.outcome = judge(t);
+    t.correct = t.outcome == Outcome::kCorrect;
     trials.push_back(t);
     if (progress) progress(i + 1);
   }

@@ -20,11 +20,31 @@ struct TrialOptions {
   bool global = true;      // any heading, no prior (else the paper's +-5 deg, given as a prior)
   double offset_m = 0.5;   // largest distance of a trial pose from the place centre
   std::uint64_t seed = 1;  // of the trial poses
+  // Context, as the robot has it after driving from its last place: before each trial it is
+  // told a pose near the truth (the truth plus an odometry error of prior_error_m per axis and
+  // prior_error_deg, normal, from the seed) and recognizes with that pose as a prior.
+  bool pose_prior = false;
+  double prior_error_m = 0.25;
+  double prior_error_deg = 3.0;
+  double prior_sigma_m = 0.5;  // the uncertainty the controller is told
 };
 
+// What a trial's answer was, judged against the truth; every trial has exactly one.
+enum class Outcome : std::uint8_t {
+  kCorrect,                // recognized, the right place, within 6 in and 3 deg
+  kPoseOff,                // recognized, the right place, the pose farther off
+  kWrongPlace,             // recognized, another place: the dangerous answer
+  kAmbiguousWithTruth,     // ambiguous, the right place among the candidates
+  kAmbiguousWithoutTruth,  // ambiguous, the right place not among them
+  kUnknown,                // the best match explains too little
+  kNoPlaces,
+};
+const char* to_string(Outcome o);
+
 struct Trial {
-  bool correct = false;      // right place, recognized, within 6 in and 3 deg
-  bool right_place = false;  // the answered place is the one the robot was put down at
+  Outcome outcome = Outcome::kNoPlaces;
+  bool correct = false;      // outcome kCorrect
+  bool right_place = false;  // the answered (best) place is the one the robot was put down at
   double trans_err_m = 0.0;
   double rot_err_deg = 0.0;
   double match_ms = 0.0;     // wall time of the ticks the recognition job ran in
@@ -37,6 +57,19 @@ struct Trial {
   hal::Pose2 estimate;       // in the answered place's room frame
   int score = 0;
   int margin = 0;
+  controller::recognition::RecognitionResult result;  // the recognizer's whole answer
+  std::vector<std::string> candidates;                 // its candidates' place names, best first
+  // How alike the best place and the runner-up are, as teaching measured it
+  // (map::Similarity::distinctness both ways; 1 when not among each other's most alike).
+  double distinct_best_runner = 1.0, distinct_runner_best = 1.0;
+  int deficit_best_runner = -1;  // best's self score minus its score against the runner-up
+  std::string closest;            // the place most alike to the best (teaching)
+  int deficit_closest = -1;
+  // The pose error along the answer's most uncertain axis (signed, m) and across it, and
+  // whether the reported half-widths hold them.
+  double err_along_m = 0.0, err_across_m = 0.0;
+  bool uncertainty_covers = false;  // all three axes
+  bool along_covered = false;       // the most uncertain axis
 };
 
 // A random pose near a place that the robot fits at: within offset of the centre, clear of

@@ -158,6 +158,10 @@ void apply_network(RunLoop& loop, const TeachReport& taught, const RunLoop::Even
   });
   if (!failure.empty()) throw std::runtime_error("teaching the network failed: " + failure);
   if (pending != 0) throw std::runtime_error("teaching the network failed: no answer from the controller");
+  // Comparing every place with every other takes a few ticks of work after the last sweep.
+  const controller::core::Snapshot& s = loop.controller().snapshot();
+  if (!loop.run_until([&] { return !s.similarity_pending; }, 100000, on_event))
+    throw std::runtime_error("comparing the place grids did not finish");
 }
 
 TeachReport load_or_teach(const std::string& db_path, hal::sim::Simulator& sim, RunLoop& loop) {
@@ -169,9 +173,9 @@ TeachReport load_or_teach(const std::string& db_path, hal::sim::Simulator& sim, 
     return r;
   }
   Progress progress("teaching " + sim.world().name, 1000);
-  return teach_world(sim, loop, [&](int d, int t) {
-    progress.update(static_cast<std::uint64_t>(d * 1000 / t));
-  });
+  r = teach_world(sim, loop, [&](int d, int t) { progress.update(static_cast<std::uint64_t>(d * 1000 / t)); });
+  apply_network(loop, r, nullptr);
+  return r;
 }
 
 }  // namespace magellan::host::sim

@@ -52,11 +52,13 @@ TeachReport teach_world(hal::sim::Simulator& sim, RunLoop& loop,
                         const RunLoop::EventSink& on_event = nullptr);
 
 // Runs the ticks that apply the transforms and links teach_world submitted (until their events
-// are back); throws when one is refused.
+// are back), then those that compare the place grids with each other (look-alike places);
+// throws when a command is refused.
 void apply_network(RunLoop& loop, const TeachReport& taught, const RunLoop::EventSink& on_event);
 
 // The map a run works on: loaded from db_path when that file holds one (the report then gives
-// its rooms and places, and loaded), else taught in memory with progress on the terminal.
+// its rooms and places, and loaded), else taught in memory with progress on the terminal, its
+// network applied and its places compared.
 TeachReport load_or_teach(const std::string& db_path, hal::sim::Simulator& sim, RunLoop& loop);
 
 }  // namespace magellan::host::sim

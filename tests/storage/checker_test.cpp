@@ -56,7 +56,7 @@ TEST_CASE("db check passes a sound database and lists what it checked", "[unit]"
     CHECK(i->ok);
   }
   CHECK(item(r, "grid checksums")->detail == "5 ok");
-  CHECK(item(r, "contents")->detail == "2 rooms, 3 places, 2 links, 1 link events, 0 runs");
+  CHECK(item(r, "contents")->detail == "2 rooms, 3 places, 2 links, 1 link events, 0 runs, 0 place comparisons");
 }
 
 TEST_CASE("a grid whose checksum fails is reported by grid id and owner", "[unit]") {

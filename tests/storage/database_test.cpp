@@ -35,7 +35,7 @@ TEST_CASE("a new database gets the schema, WAL, foreign keys and full sync", "[u
   Database db(path, OpenMode::kReadWrite);
   CHECK(db.opened_version() == 0);
   CHECK(pragma(db, "user_version") == latest_schema_version());
-  CHECK(latest_schema_version() == 1);
+  CHECK(latest_schema_version() == 2);
   CHECK(static_cast<std::uint32_t>(pragma(db, "application_id")) == kApplicationId);
   CHECK(text_pragma(db, "journal_mode") == "wal");
   CHECK(pragma(db, "foreign_keys") == 1);
@@ -50,10 +50,11 @@ TEST_CASE("a new database gets the schema, WAL, foreign keys and full sync", "[u
     names.push_back(tables.getColumn(0).getString());
     CHECK(tables.getColumn(1).getInt() == 1);
   }
-  CHECK(names == std::vector<std::string>{"grids", "link_events", "links", "places",
+  CHECK(names == std::vector<std::string>{"grids", "link_events", "links", "place_similarity",
+                                          "place_similarity_complete", "places",
                                           "recognition_results", "room_transforms", "rooms",
                                           "runs"});
-  for (const char* view : {"link_confidence", "places_by_room", "grid_owners"}) {
+  for (const char* view : {"link_confidence", "places_by_room", "grid_owners", "place_similarity_by_name"}) {
     SQLite::Statement q(db.sql(), "SELECT count(*) FROM sqlite_schema WHERE type = 'view' AND name = ?");
     q.bind(1, view);
     q.executeStep();
@@ -135,7 +136,8 @@ TEST_CASE("a database of a newer schema is refused and left untouched", "[unit]"
     } catch (const StorageError& e) {
       CHECK(e.file() == path);
       CHECK_THAT(e.what(), Catch::Contains("newer magellan") &&
-                               Catch::Contains("schema version 2") && Catch::Contains("untouched"));
+                               Catch::Contains("schema version " + std::to_string(latest_schema_version() + 1)) &&
+                               Catch::Contains("untouched"));
     }
   }
   const CheckReport report = check_database(path);

@@ -59,7 +59,7 @@ TEST_CASE("recognition gives identical results at 1 or 7 or unlimited work per s
     CHECK(r->margin == a.margin);
     CHECK(r->pose_in_room == a.pose_in_room);
   }
-  CHECK(a.status == RecognitionStatus::kRecognized);
+  CHECK(a.status != RecognitionStatus::kUnknown);
   CHECK(a.place == PlaceId(2));
 }
 
@@ -68,7 +68,8 @@ TEST_CASE("a heading prior searches only its window and agrees with the search o
   test::Rig rig("stanford", 5);
   rig.teach();
   const controller::recognition::RecognizerOptions options = ControllerOptions{}.recognition;
-  for (const int place : {0, 3, 6}) {
+  int compared = 0;
+  for (const int place : {0, 1, 3, 6}) {
     const hal::sim::Place& p = rig.sim.world().places[static_cast<std::size_t>(place)];
     // 4 deg off the place's heading, as the paper's robot could be.
     rig.recognize_at(p.pose * hal::Pose2{0.2, -0.15, hal::deg_to_rad(4.0)});
@@ -82,8 +83,12 @@ TEST_CASE("a heading prior searches only its window and agrees with the search o
     const auto& g = global.result();
     const auto& w = prior.result();
     INFO("place " << p.name);
-    CHECK(w.status == RecognitionStatus::kRecognized);
     CHECK(w.place == PlaceId(place));
+    // The same answer as over 360 deg when that answer lies in the window (it is the right
+    // place at the right heading); a sweep whose best over 360 deg is elsewhere says nothing
+    // of the window.
+    if (g.place != PlaceId(place)) continue;
+    ++compared;
     CHECK(w.place == g.place);
     // The same answer, the window holding the true heading, for a fraction of the work
     // (13 rotated copies instead of 360 among it).
@@ -92,6 +97,7 @@ TEST_CASE("a heading prior searches only its window and agrees with the search o
     CHECK(std::abs(hal::wrap_angle(w.pose_in_place.theta)) <= options.prior_window_rad + 1e-9);
     CHECK(w.evaluations * 2 < g.evaluations);
   }
+  CHECK(compared >= 3);
 }
 
 TEST_CASE("a map loaded from the database recognizes exactly as the map taught in memory", "[integration]") {
