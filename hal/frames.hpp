@@ -7,10 +7,12 @@
 
 namespace magellan::hal {
 
-// Fixed capacities of the Nomad 200 sensor suite as the HAL carries it.
+// Fixed capacities of the sensor suites the HAL carries: the Nomad 200's sonar and IR rings,
+// and laser scans up to 361 rays -- a SICK LMS at 0.5 deg over 180 deg, as in the CARMEN logs
+// recorded by real robots (hal/carmen); the Nomad's own laser uses 21.
 inline constexpr int kSonarCount = 16;
 inline constexpr int kIrCount = 16;
-inline constexpr int kMaxLaserRays = 64;
+inline constexpr int kMaxLaserRays = 361;
 
 struct SensorFrame {
   std::uint64_t timestamp_us = 0;  // robot clock at the time of the readings
@@ -25,7 +27,8 @@ struct SensorFrame {
   std::uint16_t ir_fresh = 0;
 
   // Laser rangefinder: laser_count rays spread evenly over the configured arc, centred on the
-  // turret heading laser_turret_rad (encoder frame) at which the scan was taken.
+  // turret heading laser_turret_rad (encoder frame) at which the scan was taken, turned by the
+  // arc's configured centre bearing (LaserConfig::centre_rad).
   std::array<float, kMaxLaserRays> laser_range_m{};
   std::uint16_t laser_count = 0;  // 0 when no scan this period
   double laser_turret_rad = 0.0;

@@ -46,6 +46,9 @@ struct IrConfig {
 struct LaserConfig {
   int rays = 0;                // rays per scan, <= kMaxLaserRays
   double arc_rad = 0.0;        // full arc covered by the rays, centred on the turret heading
+  // Bearing of the arc's centre from the turret heading: 0 on the Nomad; a logged scan of 180
+  // rays at 1 deg from -90 deg is centred half a degree right of ahead.
+  double centre_rad = 0.0;
   double mount_offset_m = 0.0; // forward offset of the emitter from the robot centre
   double min_range_m = 0.0;
   double max_range_m = 0.0;    // no return reads as this
@@ -64,7 +67,8 @@ struct RobotConfig {
   double ir_angle(int i) const { return ir.first_angle_rad + i * ir.spacing_rad; }
   // Bearing of laser ray k relative to the turret heading.
   double laser_angle(int k) const {
-    return laser.rays <= 1 ? 0.0 : -0.5 * laser.arc_rad + k * laser.arc_rad / (laser.rays - 1);
+    return laser.centre_rad +
+           (laser.rays <= 1 ? 0.0 : -0.5 * laser.arc_rad + k * laser.arc_rad / (laser.rays - 1));
   }
 };
 

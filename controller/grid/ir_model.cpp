@@ -17,11 +17,13 @@ void check(const IrModelOptions& o, const base::OptionCheck& c) {
 IrModel::IrModel(const IrModelOptions& options, const hal::IrConfig& ir)
     : options_(options), ir_(ir) {
   base::validate(options_, "ir model option");
+  if (ir_.count == 0) return;  // a robot without IR (a laser log): nothing to model
   if (!(ir_.max_range_m > 0.0) || !(ir_.beam_rad >= 0.0))
     throw std::invalid_argument("ir max range must be positive and beam width >= 0");
 }
 
 int IrModel::fuse(EvidenceGrid& grid, const hal::Pose2& sensor, double range_m) const {
+  if (ir_.count == 0) return 0;
   if (!(range_m > 0.0) || !std::isfinite(sensor.x) || !std::isfinite(sensor.y)) return 0;
   const bool no_echo = range_m >= ir_.max_range_m;
   if (no_echo && !options_.clear_on_no_echo) return 0;

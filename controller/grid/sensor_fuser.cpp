@@ -38,8 +38,8 @@ hal::Pose2 SensorFuser::laser_ray_pose(const TurretPose& pose, double laser_head
   const hal::Vec2 p =
       hal::Vec2{pose.x_m, pose.y_m} + hal::unit(heading) * laser_config_.mount_offset_m;
   // Same spread as RobotConfig::laser_angle, for the number of rays the frame carries.
-  const double off =
-      n <= 1 ? 0.0 : -0.5 * laser_config_.arc_rad + k * laser_config_.arc_rad / (n - 1);
+  const double off = laser_config_.centre_rad +
+                     (n <= 1 ? 0.0 : -0.5 * laser_config_.arc_rad + k * laser_config_.arc_rad / (n - 1));
   return {p.x, p.y, heading + off};
 }
 

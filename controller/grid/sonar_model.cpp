@@ -19,6 +19,7 @@ void check(const SonarModelOptions& o, const base::OptionCheck& c) {
 SonarModel::SonarModel(const SonarModelOptions& options, const hal::SonarConfig& sonar)
     : options_(options), sonar_(sonar) {
   base::validate(options_, "sonar model option");
+  if (sonar_.count == 0) return;  // a robot without sonar (a laser log): nothing to model
   if (!(sonar_.cone_rad > 0.0 && sonar_.cone_rad < hal::kPi) || !(sonar_.max_range_m > 0.0))
     throw std::invalid_argument("sonar cone must be in (0, 180) deg and max range positive");
   half_cone_ = 0.5 * sonar_.cone_rad;
@@ -31,6 +32,7 @@ SonarModel::SonarModel(const SonarModelOptions& options, const hal::SonarConfig&
 }
 
 int SonarModel::fuse(EvidenceGrid& grid, const hal::Pose2& sensor, double range_m) const {
+  if (sonar_.count == 0) return 0;
   if (!(range_m > 0.0) || !std::isfinite(sensor.x) || !std::isfinite(sensor.y)) return 0;
   const bool no_echo = range_m >= sonar_.max_range_m;
   const double range = std::max(range_m, sonar_.min_range_m);
