@@ -26,11 +26,13 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       sweep_(options.sweep, robot.base),
       fuser_(options.fusion, robot),
       sonar_gate_(options.sonar_gate, options.sweep.sonar_sets * hal::kSonarCount),
-      map_(capacity_of(options), options.grid,
+      stretch_(options.stretch_capacity),
+      map_(capacity_of(options), options.room_grid(), options.grid,
            match::GlobalSearch::required_block(options.recognition.search.search.window_cells)),
       scratch_grid_(options.grid),
       recognizer_(options.recognition, options.max_places, options.grid.width, options.grid.height),
-      localizer_(options.localization, options.short_term_grids, options.grid, robot) {}
+      localizer_(options.localization, options.short_term_grids, options.grid,
+                 options.room_grid().width * options.room_grid().height, robot) {}
 
 void Controller::load(const std::function<void(map::WorldMap&)>& fill) {
   if (snap_.ticks > 0) throw std::logic_error("a map can only be loaded before the first tick");
@@ -118,6 +120,7 @@ void Controller::on(const Command& c, const GoToPose& m, hal::CommandFrame&) {
 void Controller::on(const Command&, const Stop&, hal::CommandFrame&) {
   motion_.stop();
   sweep_.cancel();
+  stretch_.cancel();
   snap_.activity = Activity::kIdle;
 }
 
@@ -145,27 +148,35 @@ void Controller::on(const Command& c, const SetRoom& m, hal::CommandFrame& out) 
   emit(c.id, Severity::kInfo, RoomChanged{room});
 }
 
+bool Controller::busy_for(const Stretch& s) const {
+  // A sweep needs the base still; a stretch is taken while it drives.
+  return s.scans > 0 ? snap_.activity != Activity::kIdle : sweeping_or_driving();
+}
+
 void Controller::on(const Command& c, const AddRoomViewpoint& m, hal::CommandFrame&) {
-  if (sweeping_or_driving()) return reject(c, RejectReason::kBusy);
+  if (busy_for(m.stretch)) return reject(c, RejectReason::kBusy);
   if (m.room.truncated()) return reject(c, RejectReason::kNameTooLong);
   map::Refusal why = map::Refusal::kNone;
   const RoomId room = map_.add_room(m.room.view(), &why);
   if (!room.valid()) return reject(c, why);
+  if (m.stretch.scans != 0) return start_stretch(SweepPurpose::kRoomViewpoint, room, c, m.stretch);
   start_sweep(SweepPurpose::kRoomViewpoint, room, c);
 }
 
 void Controller::on(const Command& c, const TeachPlace& m, hal::CommandFrame&) {
-  if (sweeping_or_driving()) return reject(c, RejectReason::kBusy);
+  if (busy_for(m.stretch)) return reject(c, RejectReason::kBusy);
   if (m.place.empty()) return reject(c, RejectReason::kNameMissing);
   if (m.place.truncated() || m.room.truncated()) return reject(c, RejectReason::kNameTooLong);
   if (map_.find_place(m.place.view()).valid()) return reject(c, RejectReason::kNameTaken);
   if (!map_.find_room(m.room.view()).valid()) return reject(c, RejectReason::kUnknownRoom);
   if (map_.place_count() >= opt_.max_places) return reject(c, RejectReason::kPlaceCapacity);
+  if (m.stretch.scans != 0) return start_stretch(SweepPurpose::kPlace, RoomId{}, c, m.stretch);
   start_sweep(SweepPurpose::kPlace, RoomId{}, c);
 }
 
-void Controller::on(const Command& c, const Recognize&, hal::CommandFrame&) {
-  if (sweeping_or_driving()) return reject(c, RejectReason::kBusy);
+void Controller::on(const Command& c, const Recognize& m, hal::CommandFrame&) {
+  if (busy_for(m.stretch)) return reject(c, RejectReason::kBusy);
+  if (m.stretch.scans != 0) return start_stretch(SweepPurpose::kRecognition, RoomId{}, c, m.stretch);
   start_sweep(SweepPurpose::kRecognition, RoomId{}, c);
 }
 
@@ -187,100 +198,6 @@ void Controller::on(const Command& c, const AddLink& m, hal::CommandFrame&) {
   const base::LinkId link = map_.add_link(from, to, m.confidence, &why);
   if (!link.valid()) return reject(c, why);
   emit(c.id, Severity::kInfo, LinkAdded{link, from, to, map_.link(link).confidence});
-}
-
-void Controller::start_sweep(SweepPurpose purpose, RoomId target, const Command& c) {
-  sweep_purpose_ = purpose;
-  sweep_target_ = target;
-  sweep_command_ = c;
-  sweep_frame_ = odometry_.state().pose;  // place and recognition grids are centred here
-  if (purpose != SweepPurpose::kRoomViewpoint) scratch_grid_.clear();
-  localizer_.reset();  // the robot stops; a viewpoint sweep also changes a room grid
-  // The base stays put for the sweep: its centre in the target grid's frame.
-  const grid::TurretPose at = sweep_pose(odometry_.state());
-  sonar_gate_.begin({at.x_m, at.y_m});
-  sweep_.start(odometry_.state());
-  snap_.activity = Activity::kSweeping;
-  snap_.sweep_sets_taken = 0;
-  snap_.sweep_sets_total = sweep_.total_sets();
-  snap_.sweep_ticks = 0;
-  snap_.sweep_sonar_readings = 0;
-  snap_.sweep_sonar_dropped = 0;
-}
-
-grid::TurretPose Controller::sweep_pose(const motion::OdometryState& o) const {
-  // Room grids are centred on the room frame, which is the pose estimate's frame; place and
-  // recognition grids on the pose where the sweep started.
-  if (sweep_purpose_ == SweepPurpose::kRoomViewpoint) return {o.pose.x, o.pose.y, o.turret_rad};
-  const hal::Vec2 p = sweep_frame_.inverse().apply(o.pose.translation());
-  return {p.x, p.y, hal::wrap_angle(o.turret_rad - sweep_frame_.theta)};
-}
-
-void Controller::step_sweep(const hal::SensorFrame& frame, motion::Velocities* v) {
-  const motion::OdometryState& o = odometry_.state();
-  const motion::SweepAction a = sweep_.step(o, v);
-  snap_.sweep_sets_taken = sweep_.sets_taken();
-  snap_.sweep_ticks = sweep_.ticks();
-  grid::EvidenceGrid* target = sweep_purpose_ == SweepPurpose::kRoomViewpoint
-                                   ? &map_.room(sweep_target_).grid
-                                   : &scratch_grid_;
-  grid::SonarGate* gate = opt_.sonar_gate.enabled ? &sonar_gate_ : nullptr;
-  if (a == motion::SweepAction::kFuseSonar || a == motion::SweepAction::kFuseLaser) {
-    // Paper 3.1: sonar (with IR) sets and laser sets are taken at their own turret steps.
-    hal::SensorFrame f = frame;
-    if (a == motion::SweepAction::kFuseSonar) {
-      f.laser_count = 0;
-    } else {
-      f.sonar_fresh = 0;
-      f.ir_fresh = 0;
-    }
-    fuser_.fuse(*target, sweep_pose(o), f, gate);
-  } else if (a == motion::SweepAction::kDone) {
-    if (gate != nullptr) {
-      const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar());
-      snap_.sweep_sonar_readings = n.fused + n.dropped;
-      snap_.sweep_sonar_dropped = n.dropped;
-    }
-    finish_sweep();
-  } else if (a == motion::SweepAction::kFailed) {
-    snap_.activity = Activity::kIdle;
-    emit(sweep_command_.id, Severity::kError, SweepFailed{});
-  }
-}
-
-void Controller::finish_sweep() {
-  snap_.activity = Activity::kIdle;
-  switch (sweep_purpose_) {
-    case SweepPurpose::kRoomViewpoint: {
-      map::Room& room = map_.room(sweep_target_);
-      ++room.viewpoints;
-      room.mapped = true;
-      emit(sweep_command_.id, Severity::kInfo, ViewpointAdded{sweep_target_});
-      break;
-    }
-    case SweepPurpose::kPlace: {
-      const TeachPlace& m = *sweep_command_.get<TeachPlace>();
-      const RoomId room = map_.find_room(m.room.view());
-      map::Refusal why = map::Refusal::kNone;
-      const PlaceId place = map_.add_place(m.place.view(), room, sweep_frame_, &why);
-      if (!place.valid()) return reject(sweep_command_, why);
-      map_.place(place).grid.copy_from(scratch_grid_);
-      map_.place_grid_changed(place);
-      emit(sweep_command_.id, Severity::kInfo,
-           PlaceTaught{place, room, sweep_frame_, map_.place(place).name});
-      break;
-    }
-    case SweepPurpose::kRecognition: {
-      const Recognize& m = *sweep_command_.get<Recognize>();
-      recognizer_.start(scratch_grid_, map_,
-                        m.use_heading_prior ? std::optional<double>(m.heading_prior_rad)
-                                            : std::nullopt);
-      snap_.activity = Activity::kRecognizing;
-      snap_.job_work = 0;
-      snap_.job_ticks = 0;
-      break;
-    }
-  }
 }
 
 void Controller::step_recognition(hal::CommandFrame& out) {
@@ -379,6 +296,10 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
     step_sweep(frame, &v);
   } else if (snap_.activity == Activity::kRecognizing) {
     step_recognition(out);
+  } else if (snap_.activity == Activity::kStretch) {
+    // The base keeps to its goal, if it has one; localization waits as it does for a sweep.
+    step_motion(frame, &v);
+    step_stretch(frame);
   } else {
     step_motion(frame, &v);
     step_localization(frame, out);

@@ -21,6 +21,7 @@
 #include "controller/core/options.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/grid/sonar_gate.hpp"
+#include "controller/grid/stretch_fuser.hpp"
 #include "controller/localization/localizer.hpp"
 #include "controller/map/world_map.hpp"
 #include "controller/motion/goto_pose.hpp"
@@ -36,6 +37,7 @@ enum class Activity : std::uint8_t {
   kIdle,         // waiting for a command (or driving: see Snapshot::motion)
   kSweeping,     // turret sweep in progress
   kRecognizing,  // recognition job in progress
+  kStretch,      // fusing the scans of a stretch of travel (the base may be driving)
 };
 
 enum class SweepPurpose : std::uint8_t { kRoomViewpoint, kPlace, kRecognition };
@@ -49,7 +51,7 @@ struct Snapshot {
   Activity activity = Activity::kIdle;
   motion::MotionMode motion = motion::MotionMode::kIdle;
   hal::Pose2 goal;
-  int sweep_sets_taken = 0;          // progress of the current sweep
+  int sweep_sets_taken = 0;          // progress of the current sweep (scans of a stretch)
   int sweep_sets_total = 0;          // ... out of this many
   int sweep_ticks = 0;               // ticks the last (or current) sweep took
   int sweep_sonar_readings = 0;      // sonar readings the last sweep held for the laser gate
@@ -112,9 +114,13 @@ class Controller {
   void on(const Command& c, const SetRoomTransform& m, hal::CommandFrame& out);
   void on(const Command& c, const AddLink& m, hal::CommandFrame& out);
   bool sweeping_or_driving() const;
+  bool busy_for(const Stretch& s) const;  // whether a sweep or stretch cannot start now
 
   void start_sweep(SweepPurpose purpose, RoomId target, const Command& c);
   void step_sweep(const hal::SensorFrame& frame, motion::Velocities* v);
+  // A stretch instead of a sweep (Stretch); rejects it when the stretch fuser refuses it.
+  void start_stretch(SweepPurpose purpose, RoomId target, const Command& c, const Stretch& s);
+  void step_stretch(const hal::SensorFrame& frame);
   // The robot in the frame of the grid the current sweep fuses into.
   grid::TurretPose sweep_pose(const motion::OdometryState& o) const;
   void finish_sweep();
@@ -140,6 +146,7 @@ class Controller {
   motion::Sweep sweep_;
   grid::SensorFuser fuser_;
   grid::SonarGate sonar_gate_;  // a sweep's sonar readings, held until its laser sets are in
+  grid::StretchFuser stretch_;  // a stretch's scans, held until its centre is in
   map::WorldMap map_;
   grid::EvidenceGrid scratch_grid_;  // place being taught, or the recognition grid
   recognition::Recognizer recognizer_;

@@ -50,6 +50,7 @@ const char* to_string(RejectReason r) {
     case RejectReason::kPlaceCapacity: return "place capacity (max_places) reached";
     case RejectReason::kLinkCapacity: return "link capacity (max_links) reached";
     case RejectReason::kTransformCapacity: return "room transform capacity reached";
+    case RejectReason::kBadStretch: return "stretch without scans, centre outside it, or beyond stretch_capacity";
   }
   return "?";
 }
@@ -85,14 +86,24 @@ Command set_pose(const hal::Pose2& pose, std::string_view room, std::uint32_t id
 }
 Command set_room(std::string_view room, std::uint32_t id) { return {id, SetRoom{Name(room)}}; }
 Command add_room_viewpoint(std::string_view room, std::uint32_t id) {
-  return {id, AddRoomViewpoint{Name(room)}};
+  return {id, AddRoomViewpoint{Name(room), Stretch{}}};
 }
 Command teach_place(std::string_view place, std::string_view room, std::uint32_t id) {
-  return {id, TeachPlace{Name(place), Name(room)}};
+  return {id, TeachPlace{Name(place), Name(room), Stretch{}}};
 }
-Command recognize(bool apply, std::uint32_t id) { return {id, Recognize{false, 0.0, apply}}; }
+Command add_room_stretch(std::string_view room, int scans, std::uint32_t id) {
+  return {id, AddRoomViewpoint{Name(room), Stretch{scans, 0}}};
+}
+Command teach_place_over(std::string_view place, std::string_view room, Stretch stretch,
+                         std::uint32_t id) {
+  return {id, TeachPlace{Name(place), Name(room), stretch}};
+}
+Command recognize_over(Stretch stretch, bool apply, std::uint32_t id) {
+  return {id, Recognize{false, 0.0, apply, stretch}};
+}
+Command recognize(bool apply, std::uint32_t id) { return {id, Recognize{false, 0.0, apply, Stretch{}}}; }
 Command recognize_with_heading(double heading_prior_rad, bool apply, std::uint32_t id) {
-  return {id, Recognize{true, heading_prior_rad, apply}};
+  return {id, Recognize{true, heading_prior_rad, apply, Stretch{}}};
 }
 Command set_room_transform(std::string_view from, std::string_view to, const hal::Pose2& from_to,
                            std::uint32_t id) {

@@ -48,23 +48,36 @@ struct SetPose {
 struct SetRoom {
   Name room;
 };
-// Sweep here and fuse into room `room`'s grid (paper 3.1); the room is added when new.
+// Instead of a turret sweep where the robot stands (paper 3.1), the grid takes the next
+// `scans` laser scans while the robot travels: a laser fixed to the base sees a place over a
+// stretch of its way. A place or recognition grid is centred on the robot at scan `centre`
+// (0-based), axes along its heading; a room grid takes the scans in the room frame. The base
+// may be driving (the grid is fused at the odometry pose of each scan). scans = 0: a sweep.
+struct Stretch {
+  std::int32_t scans = 0;
+  std::int32_t centre = 0;
+};
+// Sweep here (or fuse a stretch) into room `room`'s grid (paper 3.1); the room is added when
+// new.
 struct AddRoomViewpoint {
   Name room;
+  Stretch stretch;
 };
-// Sweep here into a new place grid `place` of room `room` (paper 3.1).
+// Sweep here (or fuse a stretch) into a new place grid `place` of room `room` (paper 3.1).
 struct TeachPlace {
   Name place;
   Name room;
+  Stretch stretch;
 };
-// Sweep here and recognize the place (paper 2.3). With use_heading_prior the heading is
-// known: the recognition grid is expected turned by heading_prior_rad from the place grids
-// (the paper's matcher starts there, the fast one searches only near it). With apply, a
-// recognized answer becomes the pose and its room the active room.
+// Sweep here (or fuse a stretch) and recognize the place (paper 2.3). With use_heading_prior
+// the heading is known: the recognition grid is expected turned by heading_prior_rad from the
+// place grids (the paper's matcher starts there, the fast one searches only near it). With
+// apply, a recognized answer becomes the pose and its room the active room.
 struct Recognize {
   bool use_heading_prior = false;
   double heading_prior_rad = 0.0;
   bool apply = false;
+  Stretch stretch;
 };
 // The rigid transform taking coordinates in room `from`'s frame to room `to`'s frame, as
 // measured at teaching time (both rooms known).
@@ -107,6 +120,11 @@ Command set_pose(const hal::Pose2& pose, std::string_view room = {}, std::uint32
 Command set_room(std::string_view room, std::uint32_t id = 0);
 Command add_room_viewpoint(std::string_view room, std::uint32_t id = 0);
 Command teach_place(std::string_view place, std::string_view room, std::uint32_t id = 0);
+// The same over a stretch of travel (Stretch): for a laser fixed to the base.
+Command add_room_stretch(std::string_view room, int scans, std::uint32_t id = 0);
+Command teach_place_over(std::string_view place, std::string_view room, Stretch stretch,
+                         std::uint32_t id = 0);
+Command recognize_over(Stretch stretch, bool apply = false, std::uint32_t id = 0);
 // Recognition over 360 deg (no prior).
 Command recognize(bool apply = false, std::uint32_t id = 0);
 // Recognition with the heading known (paper 2.3, footnote 3).
@@ -144,6 +162,7 @@ enum class RejectReason : std::uint8_t {
   kPlaceCapacity,     // more places than max_places
   kLinkCapacity,      // more links than max_links
   kTransformCapacity, // more room transforms than the rooms allow
+  kBadStretch,        // no scans, a centre outside them, or more held than stretch_capacity
 };
 const char* to_string(RejectReason r);
 

@@ -8,6 +8,10 @@ void check(const ControllerOptions& o, const base::OptionCheck& c) {
   c.range("max_links", o.max_links, 1, kMaxLinks);
   c.nested("grid", o.grid);
   c.require(o.grid.width % 2 == 0 && o.grid.height % 2 == 0, "grid", "width and height must be even");
+  c.range("room_width", o.room_width, 0, 8192);
+  c.range("room_height", o.room_height, 0, 8192);
+  c.require(o.room_width % 2 == 0 && o.room_height % 2 == 0, "room_width", "room width and height must be even");
+  c.range("stretch_capacity", o.stretch_capacity, 0, 4096);
   c.nested("fusion", o.fusion);
   c.nested("sonar_gate", o.sonar_gate);
   c.nested("sweep", o.sweep);

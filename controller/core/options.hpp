@@ -33,6 +33,27 @@ struct ControllerOptions {
   // Geometry of every evidence grid (room, place, recognition, short-term): 128 x 128 cells
   // over 50 ft x 50 ft by default (paper 3.1).
   grid::EvidenceGridOptions grid;
+  // Size of the room grids in cells of `grid` (its resolution and evidence limits); 0: as
+  // `grid`. A building mapped from one laser log is larger than 50 ft (ACES is about 60 m
+  // across), and one grid per room keeps registration and maps as they are; max_rooms grids
+  // of this size are reserved at construction, so a host sizes it from the largest room it
+  // will hold. Place, recognition and short-term grids keep `grid`'s size: recognition cost
+  // grows with their area, and registration only scores the short-term grid's footprint.
+  int room_width = 0;
+  int room_height = 0;
+  // Laser scans that a place or recognition stretch (a Stretch in TeachPlace / Recognize: the
+  // grid fused while the robot travels, for a fixed laser that cannot sweep) may take before
+  // its centre scan. They are held until the pose at the centre, which the grid is centred
+  // on, is known; a stretch needing more is refused. 0: such stretches are refused.
+  int stretch_capacity = 0;
+
+  // The geometry of the room grids (grid with room_width / room_height when set).
+  grid::EvidenceGridOptions room_grid() const {
+    grid::EvidenceGridOptions g = grid;
+    if (room_width > 0) g.width = room_width;
+    if (room_height > 0) g.height = room_height;
+    return g;
+  }
   grid::SensorFuserOptions fusion;          // sensor models
   grid::SonarGateOptions sonar_gate;        // sweeps: sonar ranges the laser contradicts dropped
   motion::SweepOptions sweep;               // turret sweep at viewpoints and places

@@ -14,6 +14,11 @@ void add(hal::Fnv1a& h, const Name& n) {
   h.add(n.truncated());
 }
 
+void add(hal::Fnv1a& h, const Stretch& s) {
+  h.add(s.scans);
+  h.add(s.centre);
+}
+
 // Commands field by field (never their padding).
 void add(hal::Fnv1a& h, const Command& c) {
   h.add(c.id);
@@ -27,15 +32,20 @@ void add(hal::Fnv1a& h, const Command& c) {
         } else if constexpr (std::is_same_v<T, SetPose>) {
           h.add(m.pose);
           add(h, m.room);
-        } else if constexpr (std::is_same_v<T, SetRoom> || std::is_same_v<T, AddRoomViewpoint>) {
+        } else if constexpr (std::is_same_v<T, SetRoom>) {
           add(h, m.room);
+        } else if constexpr (std::is_same_v<T, AddRoomViewpoint>) {
+          add(h, m.room);
+          add(h, m.stretch);
         } else if constexpr (std::is_same_v<T, TeachPlace>) {
           add(h, m.place);
           add(h, m.room);
+          add(h, m.stretch);
         } else if constexpr (std::is_same_v<T, Recognize>) {
           h.add(m.use_heading_prior);
           h.add(m.heading_prior_rad);
           h.add(m.apply);
+          add(h, m.stretch);
         } else if constexpr (std::is_same_v<T, SetRoomTransform>) {
           add(h, m.from);
           add(h, m.to);
@@ -70,6 +80,7 @@ std::uint64_t Controller::state_hash() const {
   h.add(sweep_frame_);
   add(h, sweep_command_);
   h.add(sonar_gate_.state_hash());
+  h.add(stretch_.state_hash());
   h.add(recognizer_.state_hash());
   h.add(pending_apply_);
   h.add(applied_pose_);

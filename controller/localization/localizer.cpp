@@ -30,11 +30,12 @@ const LocalizerOptions& checked(const LocalizerOptions& o) {
 }  // namespace
 
 Localizer::Localizer(const LocalizerOptions& options, int grids,
-                     const grid::EvidenceGridOptions& grid, const hal::RobotConfig& robot)
+                     const grid::EvidenceGridOptions& grid, int room_cells,
+                     const hal::RobotConfig& robot)
     : options_(checked(options)),
       fuser_(options.fusion, robot),
       registration_(options.registration),
-      memory_(options.adapt_map ? grid.width * grid.height : 0) {
+      memory_(options.adapt_map ? room_cells : 0) {
   if (grids < 1) throw std::invalid_argument("localizer needs at least one short-term grid");
   slots_.reserve(static_cast<std::size_t>(grids));
   for (int i = 0; i < grids; ++i) slots_.push_back(Slot{grid::EvidenceGrid(grid), {}, 0.0, SlotState::kFree});

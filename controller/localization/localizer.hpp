@@ -91,10 +91,11 @@ struct LocalizerStats {
 
 class Localizer {
  public:
-  // Reserves `grids` short-term grids of the given geometry and the registration job.
-  // Throws std::invalid_argument on invalid options.
+  // Reserves `grids` short-term grids of the given geometry, the registration job, and (with
+  // adaptation on) the votes for room grids of room_cells cells. Throws std::invalid_argument
+  // on invalid options.
   Localizer(const LocalizerOptions& options, int grids, const grid::EvidenceGridOptions& grid,
-            const hal::RobotConfig& robot);
+            int room_cells, const hal::RobotConfig& robot);
   Localizer(const Localizer&) = delete;
   Localizer& operator=(const Localizer&) = delete;
 

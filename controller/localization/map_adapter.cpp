@@ -63,9 +63,11 @@ int adapt_room_grid(grid::EvidenceGrid& room, const grid::EvidenceGrid& short_te
   const int w = room.width(), h = room.height();
   const int prior = short_term.prior();
   int changed = 0;
-  for (int jy = 0; jy < h; ++jy) {
+  const match::CellSpan span =
+      match::footprint(rot, t.x, t.y, short_term.width(), short_term.height(), w, h);
+  for (int jy = span.y0; jy < span.y1; ++jy) {
     const double v = (jy + 0.5 - 0.5 * h) - t.y;
-    for (int jx = 0; jx < w; ++jx) {
+    for (int jx = span.x0; jx < span.x1; ++jx) {
       const double u = (jx + 0.5 - 0.5 * w) - t.x;
       int sx = 0, sy = 0;
       if (!match::source_cell(rot, u, v, short_term.width(), short_term.height(), sx, sy))

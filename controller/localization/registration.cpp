@@ -273,10 +273,11 @@ void known_overlap(const grid::EvidenceGrid& rec, const grid::EvidenceGrid& stor
                    int* occupied_overlap) {
   const match::Rotation rot(t.theta);
   const int w = stored.width(), h = stored.height();
+  const match::CellSpan span = match::footprint(rot, t.x, t.y, rec.width(), rec.height(), w, h);
   int n = 0, occ = 0, rec_occ = 0;
-  for (int jy = 0; jy < h; ++jy) {
+  for (int jy = span.y0; jy < span.y1; ++jy) {
     const double v = (jy + 0.5 - 0.5 * h) - t.y;
-    for (int jx = 0; jx < w; ++jx) {
+    for (int jx = span.x0; jx < span.x1; ++jx) {
       const grid::CellState s = stored.state(jx, jy);
       if (s == grid::CellState::kUnknown) continue;
       const double u = (jx + 0.5 - 0.5 * w) - t.x;

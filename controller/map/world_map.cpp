@@ -31,10 +31,11 @@ Refusal name_refusal(std::string_view name) {
 }
 }  // namespace
 
-WorldMap::WorldMap(const MapCapacity& c, const grid::EvidenceGridOptions& g, int pooled_block)
+WorldMap::WorldMap(const MapCapacity& c, const grid::EvidenceGridOptions& room_grid,
+                   const grid::EvidenceGridOptions& g, int pooled_block)
     : capacity_(c) {
   rooms_.reserve(static_cast<std::size_t>(c.rooms));
-  for (int i = 0; i < c.rooms; ++i) rooms_.push_back(Room{Name{}, grid::EvidenceGrid(g), 0});
+  for (int i = 0; i < c.rooms; ++i) rooms_.push_back(Room{Name{}, grid::EvidenceGrid(room_grid), 0});
   places_.reserve(static_cast<std::size_t>(c.places));
   for (int i = 0; i < c.places; ++i)
     places_.push_back(Place{Name{}, RoomId{}, {}, grid::EvidenceGrid(g),

@@ -78,8 +78,10 @@ struct MapCapacity {
 
 class WorldMap {
  public:
-  // pooled_block is the top pooled block the global search needs (GlobalSearch::required_block).
-  WorldMap(const MapCapacity& capacity, const grid::EvidenceGridOptions& grid_options, int pooled_block);
+  // Room grids take room_grid's geometry, place grids place_grid's; pooled_block is the top
+  // pooled block the global search needs (GlobalSearch::required_block).
+  WorldMap(const MapCapacity& capacity, const grid::EvidenceGridOptions& room_grid,
+           const grid::EvidenceGridOptions& place_grid, int pooled_block);
   WorldMap(const WorldMap&) = delete;
   WorldMap& operator=(const WorldMap&) = delete;
 

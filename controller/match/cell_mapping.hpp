@@ -3,6 +3,7 @@
 // agree bit for bit. Coordinates are in cell units of a grid-centred frame.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -38,6 +39,28 @@ inline bool source_cell(const Rotation& r, double u, double v, int width, int he
   cx = static_cast<int>(x);
   cy = static_cast<int>(y);
   return true;
+}
+
+// The stored cells [x0, x1) x [y0, y1) whose centres can fall inside a rec_width x rec_height
+// recognition grid under a translation (tx, ty) (stored cells) and rotation r: every other
+// stored cell reads the recognition grid as unknown. Loops that skip such cells (the
+// known-only metric, overlap counts, map adaptation) need only this span, which matters when a
+// room grid is much larger than the short-term grid registered on it. The two-cell margin
+// covers the rounding of the rotation; a non-finite translation gives the whole grid.
+struct CellSpan {
+  int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+};
+inline CellSpan footprint(const Rotation& r, double tx, double ty, int rec_width, int rec_height,
+                          int width, int height) {
+  if (!std::isfinite(tx) || !std::isfinite(ty)) return {0, width, 0, height};
+  const double ac = std::abs(r.c), as = std::abs(r.s);
+  const double reach_u = 0.5 * (ac * rec_width + as * rec_height);
+  const double reach_v = 0.5 * (as * rec_width + ac * rec_height);
+  // Stored cell j has its centre at u = j + 0.5 - width / 2 - tx.
+  const double cu = tx + 0.5 * width - 0.5, cv = ty + 0.5 * height - 0.5;
+  auto lo = [](double a, int n) { return static_cast<int>(std::clamp(std::floor(a) - 2.0, 0.0, static_cast<double>(n))); };
+  auto hi = [](double a, int n) { return static_cast<int>(std::clamp(std::ceil(a) + 3.0, 0.0, static_cast<double>(n))); };
+  return {lo(cu - reach_u, width), hi(cu + reach_u, width), lo(cv - reach_v, height), hi(cv + reach_v, height)};
 }
 
 }  // namespace magellan::controller::match

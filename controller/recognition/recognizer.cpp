@@ -24,6 +24,8 @@ void check(const RecognizerOptions& o, const base::OptionCheck& c) {
   c.range("min_agreement", o.min_agreement, 0.0, 1.0);
   c.range("min_margin", o.min_margin, 0, 1 << 24);
   c.range("prior_window_rad", o.prior_window_rad, 0.0, hal::kPi);
+  c.range("profile_cells", o.profile_cells, 0, 16);
+  c.require(o.flat_fraction >= 0.0 && o.flat_fraction < 1.0, "flat_fraction", "must be in [0, 1)");
 }
 
 namespace {
@@ -83,6 +85,17 @@ match::SearchStatus Recognizer::step(std::int64_t budget) {
   return status_;
 }
 
+int Recognizer::slide_score(const grid::EvidenceGrid& place, const match::CellTransform& t, int axis) const {
+  int best = 0;
+  for (int d = 2; d <= options_.profile_cells; ++d)
+    for (const int sign : {-1, 1}) {
+      match::CellTransform u = t;
+      (axis == 0 ? u.x : u.y) += sign * d;
+      best = std::max(best, match::reference_score(*rec_, place, u, match::Metric::kKnownOnly));
+    }
+  return best;
+}
+
 void Recognizer::finish() {
   status_ = match::SearchStatus::kDone;
   const bool searched = !stored_.empty() && search_.status() == match::SearchStatus::kDone;
@@ -114,9 +127,16 @@ void Recognizer::finish() {
   const int agree = match::reference_score(*rec_, p.grid, best.transform, match::Metric::kKnownOnly);
   const int known = rec_->cell_count() - rec_->count(grid::CellState::kUnknown);
   result_.agreement = known > 0 ? static_cast<double>(agree) / known : 0.0;
+  bool flat = false;
+  if (options_.profile_cells >= 2) {
+    result_.deficit_x = agree - slide_score(p.grid, best.transform, 0);
+    result_.deficit_y = agree - slide_score(p.grid, best.transform, 1);
+    const double keep = options_.flat_fraction * agree;
+    flat = result_.deficit_x < keep || result_.deficit_y < keep;
+  }
   if (result_.agreement < options_.min_agreement)
     result_.status = RecognitionStatus::kUnknown;
-  else if (result_.margin < options_.min_margin)
+  else if (result_.margin < options_.min_margin || flat)
     result_.status = RecognitionStatus::kAmbiguous;
   else
     result_.status = RecognitionStatus::kRecognized;

@@ -48,6 +48,15 @@ struct RecognizerOptions {
   // Fast matcher given a heading prior: headings searched either side of it (the paper's
   // +-5 deg, and a degree more for the refinement to settle in).
   double prior_window_rad = hal::deg_to_rad(6.0);
+  // The corridor test of registration (RegistrationOptions::profile_cells) applied to the
+  // answer: the known cells that agree are counted at whole-cell slides of 2 to profile_cells
+  // cells along the place grid's x and y; an axis along which a slide keeps all but
+  // flat_fraction of the agreement is flat -- the grids slide along a corridor, the position
+  // along it is not pinned -- and the answer is ambiguous. 0: off (a turret sweep sees all
+  // round; a laser fixed to the base, recognizing from a stretch of travel along a corridor,
+  // needs it: docs/carmen.md).
+  int profile_cells = 0;
+  double flat_fraction = 0.01;
 
 };
 
@@ -72,6 +81,9 @@ struct RecognitionResult {
   int pose_margin = 0;         // best pose's lead over a distinct heading in the same place
   int margin = 0;              // the smaller of the two: how clear the answer is
   double agreement = 0.0;       // fraction of the recognition grid's known cells that agree
+  // Agreement lost by the best slide along the place grid's x (y) axis (profile_cells); -1
+  // without a profile. An axis is flat when this is under flat_fraction of the agreement.
+  int deficit_x = -1, deficit_y = -1;
   std::int64_t evaluations = 0; // all places, all kinds
 };
 
@@ -99,6 +111,8 @@ class Recognizer {
 
  private:
   void finish();
+  // The best known-only score at slides of 2 to profile_cells cells along one axis of `place`.
+  int slide_score(const grid::EvidenceGrid& place, const match::CellTransform& t, int axis) const;
 
   RecognizerOptions options_;
   match::RotatedGridSet rotated_;
