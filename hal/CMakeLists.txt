@@ -6,6 +6,7 @@ magellan_include_view(magellan_hal hal)
 
 add_subdirectory(io)
 add_subdirectory(sim)
+add_subdirectory(carmen)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/replay/CMakeLists.txt)
   add_subdirectory(replay)
 endif()
