@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   magellan::app::add_db_command(app);
   magellan::app::add_map_command(app);
   magellan::app::add_localize_command(app);
+  magellan::app::add_carmen_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

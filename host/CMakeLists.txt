@@ -12,3 +12,10 @@ file(GLOB host_sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.c
 add_library(magellan_host_sim STATIC ${host_sim_sources})
 magellan_include_view(magellan_host_sim host/sim)
 target_link_libraries(magellan_host_sim PUBLIC magellan_host magellan_sim)
+
+# magellan_host_carmen: the host's CARMEN part (the log's truth: tracks, places and trials,
+# errors against the corrected poses), linked by hosts that replay logs.
+file(GLOB host_carmen_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/carmen/*.cpp)
+add_library(magellan_host_carmen STATIC ${host_carmen_sources})
+magellan_include_view(magellan_host_carmen host/carmen)
+target_link_libraries(magellan_host_carmen PUBLIC magellan_host magellan_carmen)
