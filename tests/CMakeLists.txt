@@ -9,10 +9,14 @@ target_link_libraries(magellan_test_main PUBLIC Catch2::Catch2)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(magellan_test_support STATIC ${support_sources})
 magellan_include_view(magellan_test_support tests/support)
-target_link_libraries(magellan_test_support PUBLIC magellan_host_sim)
+target_link_libraries(magellan_test_support PUBLIC magellan_host_sim magellan_host_carmen)
+# Data sets the tests use when present (reference maps, real robots' logs); a checkout beside
+# the shared folder finds them, another build points here with -DMAGELLAN_SHARED_DATA_DIR.
+set(MAGELLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Optional data sets for the tests (maps/, carmen/); tests that need them skip when absent")
 target_compile_definitions(magellan_test_support PUBLIC
   MAGELLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MAGELLAN_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  MAGELLAN_SHARED_DATA_DIR="${MAGELLAN_SHARED_DATA_DIR}")
 
 function(magellan_test_area name)
   file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
@@ -34,8 +38,9 @@ function(magellan_test_area name)
   endforeach()
 endfunction()
 
-magellan_test_area(hal magellan_sim)
+find_package(ZLIB REQUIRED)
+magellan_test_area(hal magellan_sim magellan_carmen ZLIB::ZLIB)
 magellan_test_area(controller magellan_controller)
 magellan_test_area(storage magellan_storage)
-magellan_test_area(host magellan_host_sim)
+magellan_test_area(host magellan_host_sim magellan_host_carmen)
 magellan_test_area(architecture)

@@ -53,9 +53,10 @@ void set_geometry(CarmenLog& log) {
                             ", " + std::to_string(g.beams) + " beams)");
     for (const float r : s.ranges) largest = std::max(largest, r);
   }
-  g.max_range_m = first.robot_laser ? first.max_range_m : static_cast<double>(largest);
+  // ROBOTLASER1 states its max range; an FLASER log may say it in a PARAM, else its largest
+  // reading is the scanner's no-return value.
   const double param_max = param_number(log, "robot_front_laser_max", 0.0);
-  if (!first.robot_laser && param_max > 0.0) g.max_range_m = std::min(g.max_range_m, param_max);
+  g.max_range_m = first.robot_laser ? first.max_range_m : param_max > 0.0 ? param_max : static_cast<double>(largest);
   if (!(g.max_range_m > 0.0)) throw ConfigError(log.source, first.line, "every reading of the log is 0");
 }
 

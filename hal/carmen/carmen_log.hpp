@@ -40,10 +40,11 @@ struct CarmenLog {
 
 // Reads a log. The robot pose of an FLASER scan is its logged (laser) pose moved back by
 // PARAM robot_frontlaser_offset (0 when absent); a ROBOTLASER1 scan states both. The laser's
-// max range is a ROBOTLASER1 line's, else the largest reading of the log (the scanner's
-// no-return value: 50 or 81.91 m in the data sets), or PARAM robot_front_laser_max when that
-// is smaller. Throws hal::io::ConfigError for a malformed line, a log without scans, or scans
-// whose geometry differs from the first's (file:line).
+// max range (a reading at or beyond it is no return) is a ROBOTLASER1 line's, else PARAM
+// robot_front_laser_max, else the largest reading of the log: the scanner's no-return value
+// (50 m in ACES; MIT CSAIL's 81.91 m readings are beyond its PARAM's 50). Throws
+// hal::io::ConfigError for a malformed line, a log without scans, or scans whose geometry
+// differs from the first's (file:line).
 CarmenLog read_log(const std::string& path);
 // The same from records already parsed (tests); `source` names the log.
 CarmenLog make_log(const std::string& source, std::vector<Record> records);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include "controller/match/cell_mapping.hpp"
 #include "controller/match/reference_score.hpp"
 #include "hal/rng.hpp"
 #include "tests/support/match_test_scenes.hpp"
@@ -102,5 +103,32 @@ TEST_CASE("reference score follows the transform convention", "[unit]") {
     // scores when unknown.
     const int score = reference_score(small, stored, {2, 1, 0}, Metric::kKnownOnly);
     CHECK(score == known(small));
+  }
+}
+
+TEST_CASE("the known-only score of a small grid on a large one equals the sum over every cell", "[unit]") {
+  // The footprint the score loops over (match::footprint) leaves out only cells that score 0.
+  hal::Rng rng(9);
+  EvidenceGrid rec;
+  EvidenceGridOptions big;
+  big.width = 410;
+  big.height = 300;
+  EvidenceGrid stored(big);
+  fill_random(rec, rng);
+  fill_random(stored, rng);
+  for (int trial = 0; trial < 40; ++trial) {
+    const CellTransform t{rng.uniform(-260.0, 260.0), rng.uniform(-200.0, 200.0), rng.uniform(-4.0, 4.0)};
+    int full = 0;
+    const controller::match::Rotation rot(t.theta);
+    for (int jy = 0; jy < stored.height(); ++jy)
+      for (int jx = 0; jx < stored.width(); ++jx) {
+        int sx = 0, sy = 0;
+        const double u = jx + 0.5 - 0.5 * stored.width() - t.x, v = jy + 0.5 - 0.5 * stored.height() - t.y;
+        const CellState r = controller::match::source_cell(rot, u, v, rec.width(), rec.height(), sx, sy)
+                                ? rec.state(sx, sy)
+                                : CellState::kUnknown;
+        full += controller::match::cell_score(r, stored.state(jx, jy), Metric::kKnownOnly);
+      }
+    CHECK(reference_score(rec, stored, t, Metric::kKnownOnly) == full);
   }
 }
