@@ -104,7 +104,7 @@ controller::core::Recognized recognize_from(Controller& ctl, const hal::carmen::
 
 }  // namespace
 
-TEST_CASE("a place taught over a stretch is recognized over a later pass", "[integration]") {
+TEST_CASE("carmen robot: a place taught over a stretch is recognized over a later pass", "[integration]") {
   const hal::carmen::CarmenLog log = three_passes();
   Controller ctl(hal::carmen::robot_config(log), log_options());
   const controller::core::PlaceTaught p = teach_middle(ctl, log);
@@ -122,7 +122,7 @@ TEST_CASE("a place taught over a stretch is recognized over a later pass", "[int
   CHECK(rad < hal::deg_to_rad(3.0));
 }
 
-TEST_CASE("the corridor profile makes a pass the other way ambiguous where it slides along the corridor", "[integration]") {
+TEST_CASE("carmen robot: the corridor profile makes a pass the other way ambiguous where it slides along the corridor", "[integration]") {
   const hal::carmen::CarmenLog log = three_passes();
   ControllerOptions o = log_options();
   o.recognition.profile_cells = 2;
@@ -143,7 +143,7 @@ TEST_CASE("the corridor profile makes a pass the other way ambiguous where it sl
   CHECK(r.result.status == controller::recognition::RecognitionStatus::kAmbiguous);
 }
 
-TEST_CASE("stretches the controller cannot hold are refused with a reason", "[unit]") {
+TEST_CASE("carmen robot: stretches the controller cannot hold are refused with a reason", "[unit]") {
   const hal::carmen::CarmenLog log = three_passes();
   Controller ctl(hal::carmen::robot_config(log), log_options());
   hal::carmen::CarmenBackend backend(log, ctl.robot(), {});
@@ -161,7 +161,7 @@ TEST_CASE("stretches the controller cannot hold are refused with a reason", "[un
   CHECK(ctl.snapshot().activity == controller::core::Activity::kStretch);
 }
 
-TEST_CASE("a robot without sonar or IR sweeps its laser into place and room grids", "[integration]") {
+TEST_CASE("carmen robot: a robot without sonar or IR sweeps its laser into place and room grids", "[integration]") {
   const controller::testing::Scene scene = test::test_building();
   const hal::carmen::CarmenLog log = three_passes();
   const hal::RobotConfig robot = hal::carmen::robot_config(log);
@@ -195,7 +195,7 @@ TEST_CASE("a robot without sonar or IR sweeps its laser into place and room grid
   CHECK(g.count(controller::grid::CellState::kOccupied) > 100);
 }
 
-TEST_CASE("ticks allocate nothing through stretches, recognition and localization on a large room grid", "[integration]") {
+TEST_CASE("carmen robot: ticks allocate nothing through stretches, recognition and localization on a large room grid", "[integration]") {
   const hal::carmen::CarmenLog log = three_passes();
   Controller ctl(hal::carmen::robot_config(log), log_options());
   std::uint64_t allocations = 0;

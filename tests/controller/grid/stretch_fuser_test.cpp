@@ -40,7 +40,7 @@ Scans corridor_scans() {
 
 }  // namespace
 
-TEST_CASE("a centred stretch equals fusing every scan around the centre pose", "[unit]") {
+TEST_CASE("carmen stretch: a centred stretch equals fusing every scan around the centre pose", "[unit]") {
   const Scans s = corridor_scans();
   const SensorFuser fuser({}, s.robot);
   EvidenceGrid direct, stretched;
@@ -68,7 +68,7 @@ TEST_CASE("a centred stretch equals fusing every scan around the centre pose", "
   CHECK(direct.count(controller::grid::CellState::kOccupied) > 100);
 }
 
-TEST_CASE("a stretch in a fixed frame fuses each scan at its pose in that frame", "[unit]") {
+TEST_CASE("carmen stretch: a stretch in a fixed frame fuses each scan at its pose in that frame", "[unit]") {
   const Scans s = corridor_scans();
   const SensorFuser fuser({}, s.robot);
   EvidenceGrid direct, stretched;
@@ -83,7 +83,7 @@ TEST_CASE("a stretch in a fixed frame fuses each scan at its pose in that frame"
   CHECK(stretched.state_hash() == direct.state_hash());
 }
 
-TEST_CASE("a stretch that would hold more than the capacity, or has no centre scan, is refused", "[unit]") {
+TEST_CASE("carmen stretch: a stretch that would hold more than the capacity, or has no centre scan, is refused", "[unit]") {
   StretchFuser st(4);
   CHECK_FALSE(st.start_centred(0, 0));
   CHECK_FALSE(st.start_centred(5, 5));

@@ -34,7 +34,7 @@ CarmenLog curve(int n, bool stamped) {
 
 }  // namespace
 
-TEST_CASE("scans come at their logged times, or paced by the motion when the times do not increase", "[unit]") {
+TEST_CASE("carmen backend: scans come at their logged times, or paced by the motion when the times do not increase", "[unit]") {
   const CarmenLog stamped = curve(5, true), flat = curve(5, false);
   CHECK(hal::carmen::timestamps_usable(stamped));
   CHECK_FALSE(hal::carmen::timestamps_usable(flat));
@@ -43,7 +43,7 @@ TEST_CASE("scans come at their logged times, or paced by the motion when the tim
   CHECK(hal::carmen::scan_schedule(flat, 100000, {}) == std::vector<std::uint64_t>{0, 6, 12, 18, 24});
 }
 
-TEST_CASE("the backend plays each scan once at its period, the truth moving between them", "[unit]") {
+TEST_CASE("carmen backend: the backend plays each scan once at its period, the truth moving between them", "[unit]") {
   const CarmenLog log = curve(4, true);
   const hal::RobotConfig robot = hal::carmen::robot_config(log);
   CarmenBackend b(log, robot, {});
@@ -72,7 +72,7 @@ TEST_CASE("the backend plays each scan once at its period, the truth moving betw
   CHECK(b.distance_m() == Approx(3 * 2 * 3.0 * std::sin(0.05)).epsilon(1e-3));
 }
 
-TEST_CASE("without noise the encoders follow the corrected motion; with it they drift, the same for a seed", "[unit]") {
+TEST_CASE("carmen backend: without noise the encoders follow the corrected motion; with it they drift, the same for a seed", "[unit]") {
   const CarmenLog log = curve(30, true);
   const hal::RobotConfig robot = hal::carmen::robot_config(log);
   auto end_pose = [&](const CarmenBackendOptions& o, hal::Pose2* truth) {
@@ -101,7 +101,7 @@ TEST_CASE("without noise the encoders follow the corrected motion; with it they 
   CHECK(off < 1.0);
 }
 
-TEST_CASE("encoder redefinitions take effect at the start of the next period", "[unit]") {
+TEST_CASE("carmen backend: encoder redefinitions take effect at the start of the next period", "[unit]") {
   const CarmenLog log = curve(4, true);
   CarmenBackend b(log, hal::carmen::robot_config(log), {}, 1, 7000000);
   CHECK(b.scan() == 1);  // started at the second scan, its clock at 7 s
@@ -126,7 +126,7 @@ TEST_CASE("encoder redefinitions take effect at the start of the next period", "
   CHECK(hal::wrap_angle(f.encoder_turret_rad - f.encoder_steering_rad) == Approx(0.5));
 }
 
-TEST_CASE("the noise profiles are the documented ones and draw three normals a period", "[unit]") {
+TEST_CASE("carmen backend: the noise profiles are the documented ones and draw three normals a period", "[unit]") {
   CHECK(hal::carmen::odometry_noise_profile("none")->translation_sigma == 0.0);
   CHECK(hal::carmen::odometry_noise_profile("nomad")->translation_scale == 0.03);
   CHECK(hal::carmen::odometry_noise_profile("rough")->rotation_drift == 0.001);

@@ -31,7 +31,7 @@ LaserScan scan(int n, double x, float r, float r_last, int line) {
 
 }  // namespace
 
-TEST_CASE("an FLASER log: robot poses behind the laser by the front laser offset, its max range the largest reading", "[unit]") {
+TEST_CASE("carmen log: an FLASER log: robot poses behind the laser by the front laser offset, its max range the largest reading", "[unit]") {
   const CarmenLog log = hal::carmen::read_log(data("flaser.log"));
   REQUIRE(log.scans.size() == 3);
   CHECK(log.odometry.size() == 2);
@@ -50,7 +50,7 @@ TEST_CASE("an FLASER log: robot poses behind the laser by the front laser offset
   CHECK(log.laser.mount_offset_m == Approx(0.25));  // the laser ahead of the robot centre
 }
 
-TEST_CASE("the logged robot: a laser fixed to the base with the log's geometry, no sonar, no IR", "[unit]") {
+TEST_CASE("carmen log: the logged robot: a laser fixed to the base with the log's geometry, no sonar, no IR", "[unit]") {
   std::vector<Record> r;
   r.push_back(scan(180, 0.0, 3.0f, 81.91f, 1));
   r.push_back(scan(180, 1.0, 4.0f, 5.0f, 2));
@@ -70,7 +70,7 @@ TEST_CASE("the logged robot: a laser fixed to the base with the log's geometry, 
   CHECK(c.base.max_turret_radps == c.base.max_steering_radps);
 }
 
-TEST_CASE("scans of more beams than a frame carries are thinned to every k-th beam", "[unit]") {
+TEST_CASE("carmen log: scans of more beams than a frame carries are thinned to every k-th beam", "[unit]") {
   const CarmenLog log = hal::carmen::make_log("t.log", {scan(721, 0.0, 2.0f, 3.0f, 1)});
   CHECK(log.laser.stride == 2);
   CHECK(log.laser.rays == 361);
@@ -79,7 +79,7 @@ TEST_CASE("scans of more beams than a frame carries are thinned to every k-th be
   CHECK(hal::rad_to_deg(c.laser.centre_rad) == Approx(0.0).margin(1e-9));
 }
 
-TEST_CASE("a ROBOTLASER1 log states its max range and the laser's place on the robot", "[unit]") {
+TEST_CASE("carmen log: a ROBOTLASER1 log states its max range and the laser's place on the robot", "[unit]") {
   const CarmenLog log = hal::carmen::read_log(data("robotlaser.log"));
   CHECK(log.laser.max_range_m == 20.0);
   CHECK(log.laser.mount_offset_m == Approx(0.2));
@@ -90,7 +90,7 @@ TEST_CASE("a ROBOTLASER1 log states its max range and the laser's place on the r
   CHECK(c.laser.centre_rad == Approx(0.0));
 }
 
-TEST_CASE("a log without scans, or whose scans change geometry, is refused with the line", "[unit]") {
+TEST_CASE("carmen log: a log without scans, or whose scans change geometry, is refused with the line", "[unit]") {
   CHECK_THROWS_WITH(hal::carmen::make_log("t.log", {hal::carmen::Param{1, "a", "b"}}),
                     "t.log: the log has no FLASER or ROBOTLASER1 scans");
   CHECK_THROWS_WITH(hal::carmen::make_log("t.log", {scan(180, 0.0, 1.0f, 1.0f, 4), scan(361, 1.0, 1.0f, 1.0f, 9)}),

@@ -57,7 +57,7 @@ void write_gzip(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("FLASER, ODOM and PARAM lines are read; comments and other messages skipped", "[unit]") {
+TEST_CASE("carmen reader: FLASER, ODOM and PARAM lines are read; comments and other messages skipped", "[unit]") {
   LogReader reader(data("flaser.log"));
   const std::vector<Record> r = read_all(reader);
   REQUIRE(r.size() == 7);  // 2 PARAM, 2 ODOM, 3 FLASER
@@ -83,7 +83,7 @@ TEST_CASE("FLASER, ODOM and PARAM lines are read; comments and other messages sk
   CHECK_FALSE(reader.truncated());
 }
 
-TEST_CASE("FLASER beam geometry follows CARMEN's convention for the usual counts", "[unit]") {
+TEST_CASE("carmen reader: FLASER beam geometry follows CARMEN's convention for the usual counts", "[unit]") {
   double start = 0.0, step = 0.0;
   hal::carmen::flaser_geometry(180, &start, &step);
   CHECK(start == Approx(-hal::kPi / 2));
@@ -96,7 +96,7 @@ TEST_CASE("FLASER beam geometry follows CARMEN's convention for the usual counts
   CHECK(step == Approx(hal::deg_to_rad(0.25)));
 }
 
-TEST_CASE("ROBOTLASER1 lines give their own geometry and both poses", "[unit]") {
+TEST_CASE("carmen reader: ROBOTLASER1 lines give their own geometry and both poses", "[unit]") {
   LogReader reader(data("robotlaser.log"));
   const std::vector<Record> r = read_all(reader);
   REQUIRE(r.size() == 2);
@@ -115,7 +115,7 @@ TEST_CASE("ROBOTLASER1 lines give their own geometry and both poses", "[unit]") 
   CHECK(b.timestamp_s == 10.5);
 }
 
-TEST_CASE("every malformed line is an error naming the file, the line and the fault", "[unit]") {
+TEST_CASE("carmen reader: every malformed line is an error naming the file, the line and the fault", "[unit]") {
   CHECK(error_of("FLASER x 1 2 3") == "t.log:7: FLASER: beam count ('x') is not a number");
   CHECK(error_of("FLASER -3 1 2 3") == "t.log:7: FLASER: beam count ('-3') is not a count from 0 to 100000");
   CHECK(error_of("FLASER 2.5 1 2 3") == "t.log:7: FLASER: beam count ('2.5') is not a count from 0 to 100000");
@@ -145,7 +145,7 @@ TEST_CASE("every malformed line is an error naming the file, the line and the fa
   CHECK(error_of("   ") == "");
 }
 
-TEST_CASE("a malformed line in a file stops the read with the file and its line", "[unit]") {
+TEST_CASE("carmen reader: a malformed line in a file stops the read with the file and its line", "[unit]") {
   LogReader reader(data("bad_line.log"));
   Record r;
   CHECK(reader.next(&r));
@@ -154,7 +154,7 @@ TEST_CASE("a malformed line in a file stops the read with the file and its line"
   CHECK_THROWS_WITH(reader.next(&r), data("bad_line.log") + ":4: FLASER: timestamp ('pippo') is not a number");
 }
 
-TEST_CASE("a log that ends mid-line is read to its last whole line", "[unit]") {
+TEST_CASE("carmen reader: a log that ends mid-line is read to its last whole line", "[unit]") {
   LogReader reader(data("truncated.log"));
   const std::vector<Record> r = read_all(reader);
   REQUIRE(r.size() == 3);
@@ -163,7 +163,7 @@ TEST_CASE("a log that ends mid-line is read to its last whole line", "[unit]") {
   CHECK(reader.line() == 3);
 }
 
-TEST_CASE("gzip logs read like plain ones, and one cut short ends at its last whole line", "[unit]") {
+TEST_CASE("carmen reader: gzip logs read like plain ones, and one cut short ends at its last whole line", "[unit]") {
   const test::TempDir dir;
   const std::string text = read_file(data("flaser.log"));
   write_gzip(dir.file("flaser.log.gz"), text);
@@ -191,7 +191,7 @@ TEST_CASE("gzip logs read like plain ones, and one cut short ends at its last wh
   for (std::size_t i = 0; i < c.size(); ++i) CHECK(std::get<LaserScan>(c[i]).laser.x == static_cast<double>(i));
 }
 
-TEST_CASE("a corrupt gzip stream and a missing file are errors", "[unit]") {
+TEST_CASE("carmen reader: a corrupt gzip stream and a missing file are errors", "[unit]") {
   const test::TempDir dir;
   std::string big;
   for (int i = 0; i < 200; ++i) big += "ODOM 1 2 3 0 0 0 " + std::to_string(i) + " pippo 0\n";

@@ -64,7 +64,7 @@ hal::carmen::CarmenLog corridor_log() {
 
 }  // namespace
 
-TEST_CASE("a synthetic log: a map, trials that are never confidently wrong, localization far better than dead reckoning", "[integration]") {
+TEST_CASE("carmen runs: a synthetic log: a map, trials never confidently wrong, localization within inches", "[integration]") {
   const hal::carmen::CarmenLog log = corridor_log();
   const hc::LogMap m = hc::build_map(log, 0.1);
   CHECK(m.scans == 201);
@@ -84,7 +84,7 @@ TEST_CASE("a synthetic log: a map, trials that are never confidently wrong, loca
   CHECK(loc.cl_max_m < 0.4);
 }
 
-TEST_CASE("the ACES and MIT CSAIL logs: maps of the buildings' size", "[integration]") {
+TEST_CASE("carmen runs: the ACES and MIT CSAIL logs: maps of the buildings' size", "[integration]") {
   for (const char* name : {"aces-corrected.log.gz", "csail-corrected.log.gz"}) {
     std::string path;
     if (!shared_log(name, path)) continue;
@@ -101,7 +101,7 @@ TEST_CASE("the ACES and MIT CSAIL logs: maps of the buildings' size", "[integrat
   }
 }
 
-TEST_CASE("the ACES and MIT CSAIL logs: recognition never names a wrong place at the defaults", "[integration]") {
+TEST_CASE("carmen runs: the ACES and MIT CSAIL logs: recognition never names a wrong place at the defaults", "[integration]") {
   for (const char* name : {"aces-corrected.log.gz", "csail-corrected.log.gz"}) {
     std::string path;
     if (!shared_log(name, path)) continue;
@@ -112,7 +112,7 @@ TEST_CASE("the ACES and MIT CSAIL logs: recognition never names a wrong place at
   }
 }
 
-TEST_CASE("the ACES and MIT CSAIL logs: continuous localization holds the corrected pose within inches", "[integration]") {
+TEST_CASE("carmen runs: the ACES and MIT CSAIL logs: continuous localization holds the corrected pose within inches", "[integration]") {
   for (const char* name : {"aces-corrected.log.gz", "csail-corrected.log.gz"}) {
     std::string path;
     if (!shared_log(name, path)) continue;
