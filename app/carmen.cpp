@@ -38,6 +38,7 @@ struct CarmenArgs {
   std::string noise = "nomad";
   std::uint64_t seed = 1;
   std::string learn_scale = "on";
+  std::string profile = "on";
   std::string json;
   std::string csv;
 };
@@ -112,7 +113,8 @@ Figures figures_of(const std::vector<hc::CarmenTrial>& trials) {
 
 void print_recognition(const CarmenArgs& a, const hc::RecognitionRun& r, const Figures& f) {
   std::cout << "magellan carmen recognize: place spacing " << fixed(a.place_spacing_m, 2) << " m, window "
-            << fixed(a.window_m, 2) << " m, odometry noise " << a.noise << ", seed " << a.seed << "\n"
+            << fixed(a.window_m, 2) << " m, corridor profile " << a.profile << ", odometry noise " << a.noise
+            << ", seed " << a.seed << "\n"
             << r.places.size() << " places taught along the first traversal, " << f.n
             << " trials (later passes within 0.5 m of a place, any heading)\n\n";
   host::Table t({"figure", "median", "p95", "max"});
@@ -139,6 +141,7 @@ void write_recognition_json(const CarmenArgs& a, const hc::RecognitionRun& r, co
                 {"matcher", "fast"},
                 {"place_spacing_m", a.place_spacing_m},
                 {"window_m", a.window_m},
+                {"corridor_profile", a.profile},
                 {"odometry_noise", a.noise},
                 {"seed", static_cast<std::int64_t>(a.seed)},
                 {"places", static_cast<std::int64_t>(r.places.size())},
@@ -183,6 +186,7 @@ void run_recognize(const CarmenArgs& a) {
   hc::RecognitionRunOptions o;
   o.place_spacing_m = a.place_spacing_m;
   o.window_m = a.window_m;
+  o.corridor_profile = a.profile == "on";
   o.noise = noise_of(a.noise);
   o.seed = a.seed;
   Progress progress;
@@ -328,6 +332,9 @@ void add_carmen_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::Range(0.7, 100.0));
   rec->add_option("--window", a->window_m, "Each grid from the scans within half this travel either side, m")
       ->capture_default_str()->check(CLI::Range(0.0, 50.0));
+  rec->add_option("--corridor-profile", a->profile,
+                  "An answer whose position slides along a corridor is ambiguous (docs/carmen.md)")
+      ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   add_noise_options(rec, *a);
   rec->add_option("--json", a->json, "Also write the figures as JSON to this file");
   rec->add_option("--csv", a->csv, "Also write one row per trial as CSV to this file");

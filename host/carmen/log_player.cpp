@@ -53,8 +53,6 @@ controller::core::ControllerOptions options_for(const Track& track, int places, 
   o.max_rooms = 3;  // the building, and room to teach two more
   o.max_places = places + 8;
   o.stretch_capacity = stretch_capacity;
-  // Recognition from a stretch of travel slides along corridors (RecognizerOptions).
-  o.recognition.profile_cells = 2;
   return o;
 }
 

@@ -156,7 +156,9 @@ RecognitionRun run_recognition(const hal::carmen::CarmenLog& log, const Recognit
   for (const CarmenTrial& t : run.trials) held = std::max(held, t.window.scan - t.window.first);
 
   const hal::RobotConfig robot = hal::carmen::robot_config(log);
-  controller::core::Controller ctl(robot, options_for(track, static_cast<int>(run.places.size()), held));
+  controller::core::ControllerOptions options = options_for(track, static_cast<int>(run.places.size()), held);
+  options.recognition.profile_cells = o.corridor_profile ? 2 : 0;
+  controller::core::Controller ctl(robot, options);
   LogPlayer player(log, robot, ctl);
   const int total = static_cast<int>(run.places.size() + run.trials.size());
   // Teach: the operator gives the pose where each place's stretch begins.

@@ -33,6 +33,9 @@ struct RecognitionRunOptions {
   double trial_radius_m = 0.5;  // a later pass this close to a place is a trial (the issue's)
   // At most this many scans either side of a centre (a robot standing still keeps scanning).
   int max_side_scans = 32;
+  // Recognition from a stretch of travel slides along corridors: the recognizer's corridor
+  // profile (RecognizerOptions::profile_cells) makes such answers ambiguous.
+  bool corridor_profile = true;
   hal::carmen::OdometryNoise noise;  // odometry within the stretches
   std::uint64_t seed = 1;
   TrackOptions track;
