@@ -3,8 +3,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace magellan::hal::carmen {
+
+void check(const CarmenBackendOptions& o) {
+  check(o.noise);
+  if (!(o.pace_mps > 0.0 && o.pace_mps < 100.0) || !(o.pace_radps > 0.0 && o.pace_radps < 100.0))
+    throw std::invalid_argument("backend pace_mps and pace_radps must be in (0, 100)");
+}
 
 bool timestamps_usable(const CarmenLog& log) {
   for (std::size_t i = 1; i < log.scans.size(); ++i)
@@ -41,6 +48,7 @@ CarmenBackend::CarmenBackend(const CarmenLog& log, const RobotConfig& robot,
       schedule_(scan_schedule(log, robot.period_us, options)),
       rng_(options.seed),
       now_us_(start_us) {
+  check(options);
   first_scan = std::min(first_scan, log.scans.size() - 1);
   start_ = schedule_[first_scan];
   next_ = first_scan;

@@ -29,6 +29,9 @@ struct CarmenBackendOptions {
   double pace_radps = 1.0;
 };
 
+// Limits of every field (the noise's, the paces positive); throws std::invalid_argument.
+void check(const CarmenBackendOptions& o);
+
 // The period of each scan after the first: from the timestamps when they increase throughout
 // the log, else paced from the motion; at least one period apart (one scan per frame).
 std::vector<std::uint64_t> scan_schedule(const CarmenLog& log, std::uint64_t period_us,

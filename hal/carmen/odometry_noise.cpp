@@ -1,6 +1,9 @@
 #include "hal/carmen/odometry_noise.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace magellan::hal::carmen {
 
@@ -17,6 +20,20 @@ OdometryNoise nomad() {
   return n;
 }
 }  // namespace
+
+void check(const OdometryNoise& n) {
+  const std::pair<const char*, double> terms[] = {
+      {"translation_scale", n.translation_scale}, {"translation_sigma", n.translation_sigma},
+      {"lateral_sigma", n.lateral_sigma},         {"rotation_drift", n.rotation_drift},
+      {"rotation_scale", n.rotation_scale},       {"rotation_sigma_per_m", n.rotation_sigma_per_m},
+      {"rotation_sigma_per_rad", n.rotation_sigma_per_rad}};
+  for (const auto& [name, v] : terms) {
+    const bool scale = std::string(name).find("scale") != std::string::npos;
+    if (!(v >= 0.0 && v < (scale ? 0.5 : 1.0)))
+      throw std::invalid_argument(std::string("odometry noise ") + name + " = " + std::to_string(v) +
+                                  " is out of range [0, " + (scale ? "0.5)" : "1)"));
+  }
+}
 
 std::optional<OdometryNoise> odometry_noise_profile(std::string_view name) {
   if (name == "none") return OdometryNoise{};

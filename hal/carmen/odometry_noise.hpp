@@ -30,6 +30,10 @@ struct OdometryNoise {
   double rotation_sigma_per_rad = 0.0;  // rad per sqrt(rad): heading noise from turning
 };
 
+// Limits of every field (each term >= 0, the scales below 0.5); throws std::invalid_argument
+// naming the first field out of range. The backend checks its noise before it plays.
+void check(const OdometryNoise& n);
+
 // The built-in profiles:
 //   none   the corrected motion exactly (teaching, maps)
 //   nomad  the simulator's calibration of a Nomad 200 (assets/robot/nomad200.toml [sim.odometry]):

@@ -11,8 +11,14 @@ using controller::core::Event;
 using controller::core::PoseCorrected;
 using controller::core::RegistrationRejected;
 
+void check(const LocalizationRunOptions& o, const controller::base::OptionCheck& c) {
+  c.nested("track", o.track);
+  hal::carmen::check(o.noise);
+}
+
 CarmenLocalization run_localization(const hal::carmen::CarmenLog& log, const LocalizationRunOptions& o,
                                     const std::function<void(int, int)>& progress) {
+  controller::base::validate(o, "carmen localize option");
   const controller::core::ControllerOptions defaults;
   const Track track = make_track(log, defaults.grid.resolution_m, o.track);
   controller::core::ControllerOptions options = options_for(track, 0, 0);

@@ -24,6 +24,9 @@ struct LocalizationRunOptions {
   TrackOptions track;
 };
 
+// Limits of every field (controller/base/option_check.hpp).
+void check(const LocalizationRunOptions& o, const controller::base::OptionCheck& c);
+
 struct ScanSample {
   int scan = 0;
   double distance_m = 0.0;      // true path length at the scan

@@ -42,6 +42,15 @@ std::string place_name(int i) {
 
 }  // namespace
 
+void check(const RecognitionRunOptions& o, const controller::base::OptionCheck& c) {
+  c.range("place_spacing_m", o.place_spacing_m, 0.7, 100.0);  // beyond the recognizer's +-5 cells
+  c.range("window_m", o.window_m, 0.0, 100.0);
+  c.range("trial_radius_m", o.trial_radius_m, 0.0, 10.0);
+  c.range("max_side_scans", o.max_side_scans, 0, 1024);
+  c.nested("track", o.track);
+  hal::carmen::check(o.noise);
+}
+
 std::vector<Window> plan_places(const Track& t, const RecognitionRunOptions& o) {
   std::vector<Window> places;
   double last = -1e300;
@@ -144,6 +153,7 @@ void try_one(LogPlayer& player, CarmenTrial& t, const RecognitionRunOptions& o) 
 
 RecognitionRun run_recognition(const hal::carmen::CarmenLog& log, const RecognitionRunOptions& o,
                                const std::function<void(int, int)>& progress) {
+  controller::base::validate(o, "carmen recognize option");
   const controller::core::ControllerOptions defaults;
   const Track track = make_track(log, defaults.grid.resolution_m, o.track);
   RecognitionRun run;

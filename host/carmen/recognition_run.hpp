@@ -41,6 +41,9 @@ struct RecognitionRunOptions {
   TrackOptions track;
 };
 
+// Limits of every field (controller/base/option_check.hpp).
+void check(const RecognitionRunOptions& o, const controller::base::OptionCheck& c);
+
 // A stretch of scans [first, last] centred on scan `scan`.
 struct Window {
   int scan = 0, first = 0, last = 0;

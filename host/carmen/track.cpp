@@ -50,6 +50,14 @@ int even_cells(double extent_m, double res) {
 
 }  // namespace
 
+void check(const TrackOptions& o, const controller::base::OptionCheck& c) {
+  c.range("revisit_radius_m", o.revisit_radius_m, 0.0, 100.0);
+  c.range("revisit_gap_m", o.revisit_gap_m, 0.0, 1e4);
+  c.range("margin_m", o.margin_m, 0.0, 100.0);
+  c.range("return_percentile", o.return_percentile, 0.0, 50.0);
+  c.range("max_room_cells", o.max_room_cells, 2, 8192);
+}
+
 std::vector<Track::Run> Track::new_runs() const {
   std::vector<Run> runs;
   for (int i = 0; i < scans(); ++i) {
@@ -61,6 +69,7 @@ std::vector<Track::Run> Track::new_runs() const {
 }
 
 Track make_track(const hal::carmen::CarmenLog& log, double res, const TrackOptions& o) {
+  controller::base::validate(o, "track option");
   Track t;
   double box[4];
   cover_box(log, o, box);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "controller/base/option_check.hpp"
 #include "hal/carmen/carmen_log.hpp"
 #include "hal/geometry.hpp"
 
@@ -25,6 +26,9 @@ struct TrackOptions {
   double return_percentile = 0.1;  // % at each end
   int max_room_cells = 2048;       // room grids larger than this are refused (memory)
 };
+
+// Limits of every field (controller/base/option_check.hpp).
+void check(const TrackOptions& o, const controller::base::OptionCheck& c);
 
 // The building's frame: the room frame has the log frame's axes, its origin at the centre of
 // what the robot saw; the room grid covers it.

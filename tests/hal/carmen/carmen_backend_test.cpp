@@ -131,6 +131,15 @@ TEST_CASE("carmen backend: the noise profiles are the documented ones and draw t
   CHECK(hal::carmen::odometry_noise_profile("nomad")->translation_scale == 0.03);
   CHECK(hal::carmen::odometry_noise_profile("rough")->rotation_drift == 0.001);
   CHECK_FALSE(hal::carmen::odometry_noise_profile("smooth"));
+  // A backend refuses a noise it cannot draw.
+  const CarmenLog log = curve(3, true);
+  CarmenBackendOptions bad;
+  bad.noise.translation_sigma = -0.1;
+  CHECK_THROWS_WITH(CarmenBackend(log, hal::carmen::robot_config(log), bad),
+                    "odometry noise translation_sigma = -0.100000 is out of range [0, 1)");
+  bad.noise = {};
+  bad.pace_mps = 0.0;
+  CHECK_THROWS_WITH(CarmenBackend(log, hal::carmen::robot_config(log), bad), Catch::Contains("pace_mps"));
   hal::Rng a(3), b(3);
   hal::carmen::noisy_increment(*hal::carmen::odometry_noise_profile("nomad"), {0.1, 0.0, 0.01}, a);
   hal::carmen::noisy_increment({}, {0.0, 0.0, 0.0}, a);
