@@ -7,10 +7,10 @@
 // use), optionally load a stored map (load(), before the first tick), then tick. After the
 // first tick the map changes only through commands.
 //
-// What it does so far: odometry, go-to-pose, sweeps (paper 3.1), teaching room viewpoints,
-// places, room transforms and links, place recognition as a job sliced across ticks (paper
-// 2.3), and continuous localization with short-term grids while the robot is idle or driving
-// (paper 2.4).
+// What it does so far: odometry, go-to-pose, sweeps (paper 3.1) and, for a laser fixed to the
+// base, stretches of travel instead; teaching room viewpoints, places, room transforms and
+// links, place recognition as a job sliced across ticks (paper 2.3), and continuous
+// localization with short-term grids while the robot is idle or driving (paper 2.4).
 #pragma once
 
 #include <cstdint>

@@ -121,7 +121,6 @@ hal::carmen::CarmenBackendOptions backend_options(const RecognitionRunOptions& o
 // Recognizes over the trial's stretch; the matching time is the wall time of the ticks that
 // began with the recognition job running.
 void try_one(LogPlayer& player, CarmenTrial& t, const RecognitionRunOptions& o) {
-  controller::core::Controller& ctl = player.controller();
   player.start(static_cast<std::size_t>(t.window.first), backend_options(o, t.window.first));
   player.submit(command::recognize_over(stretch_of(t.window)));
   double seconds = 0.0;
@@ -138,7 +137,6 @@ void try_one(LogPlayer& player, CarmenTrial& t, const RecognitionRunOptions& o) 
   t.agreement = r.result.agreement;
   t.deficit_x = r.result.deficit_x;
   t.deficit_y = r.result.deficit_y;
-  (void)ctl;
   if (!r.result.place.valid()) return;
   t.answer = std::string(r.place_name.view());
   t.right_place = t.answer == place_name(t.place);

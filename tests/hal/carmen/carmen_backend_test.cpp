@@ -72,7 +72,7 @@ TEST_CASE("carmen backend: the backend plays each scan once at its period, the t
   CHECK(b.distance_m() == Approx(3 * 2 * 3.0 * std::sin(0.05)).epsilon(1e-3));
 }
 
-TEST_CASE("carmen backend: without noise the encoders follow the corrected motion; with it they drift, the same for a seed", "[unit]") {
+TEST_CASE("carmen backend: without noise the encoders follow the corrected motion, with it they drift, the same for a seed", "[unit]") {
   const CarmenLog log = curve(30, true);
   const hal::RobotConfig robot = hal::carmen::robot_config(log);
   auto end_pose = [&](const CarmenBackendOptions& o, hal::Pose2* truth) {

@@ -57,7 +57,7 @@ void write_gzip(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("carmen reader: FLASER, ODOM and PARAM lines are read; comments and other messages skipped", "[unit]") {
+TEST_CASE("carmen reader: FLASER, ODOM and PARAM lines are read, comments and other messages skipped", "[unit]") {
   LogReader reader(data("flaser.log"));
   const std::vector<Record> r = read_all(reader);
   REQUIRE(r.size() == 7);  // 2 PARAM, 2 ODOM, 3 FLASER

@@ -49,7 +49,7 @@ TEST_CASE("carmen track: the room frame covers what the robot saw, the way back 
   CHECK(runs[0].last < 90);
 }
 
-TEST_CASE("carmen track: places every spacing along new ground; trials at later passes within 0.5 m", "[unit]") {
+TEST_CASE("carmen track: places every spacing along new ground, trials at later passes within 0.5 m", "[unit]") {
   const hal::carmen::CarmenLog log = out_and_back();
   const Track t = host::carmen::make_track(log, 0.1);
   host::carmen::RecognitionRunOptions o;
