@@ -20,6 +20,7 @@ const char* to_string(Ambiguity a) {
     case Ambiguity::kPoseMargin: return "pose margin";
     case Ambiguity::kLookAlike: return "look-alike places";
     case Ambiguity::kWeakEvidence: return "similar places and weak evidence";
+    case Ambiguity::kSlides: return "slides along an axis";
   }
   return "?";
 }
@@ -43,6 +44,8 @@ void check(const RecognizerOptions& o, const base::OptionCheck& c) {
   c.range("alias_distinctness", o.alias_distinctness, 0.0, 1.0);
   c.range("similar_distinctness", o.similar_distinctness, o.alias_distinctness, 1.0);
   c.range("similar_min_agreement", o.similar_min_agreement, 0.0, 1.0);
+  c.range("profile_cells", o.profile_cells, 0, 16);
+  c.require(o.flat_fraction >= 0.0 && o.flat_fraction < 1.0, "flat_fraction", "must be in [0, 1)");
 }
 
 namespace {
@@ -118,6 +121,17 @@ void Recognizer::list_candidates(double resolution) {
   }
 }
 
+int Recognizer::slide_score(const grid::EvidenceGrid& place, const match::CellTransform& t, int axis) const {
+  int best = 0;
+  for (int d = 2; d <= options_.profile_cells; ++d)
+    for (const int sign : {-1, 1}) {
+      match::CellTransform u = t;
+      (axis == 0 ? u.x : u.y) += sign * d;
+      best = std::max(best, match::reference_score(*rec_, place, u, match::Metric::kKnownOnly));
+    }
+  return best;
+}
+
 void Recognizer::finish() {
   status_ = match::SearchStatus::kDone;
   const bool searched = !stored_.empty() && search_.status() == match::SearchStatus::kDone;
@@ -154,6 +168,13 @@ void Recognizer::finish() {
   const int known = rec_->cell_count() - rec_->count(grid::CellState::kUnknown);
   result_.known = known;
   result_.agreement = known > 0 ? static_cast<double>(agree) / known : 0.0;
+  bool flat = false;
+  if (options_.profile_cells >= 2) {
+    result_.deficit_x = agree - slide_score(p.grid, best.transform, 0);
+    result_.deficit_y = agree - slide_score(p.grid, best.transform, 1);
+    const double keep = options_.flat_fraction * agree;
+    flat = result_.deficit_x < keep || result_.deficit_y < keep;
+  }
   result_.status = RecognitionStatus::kAmbiguous;
   if (result_.agreement < options_.min_agreement)
     result_.status = RecognitionStatus::kUnknown;
@@ -165,6 +186,8 @@ void Recognizer::finish() {
     result_.ambiguity = Ambiguity::kWeakEvidence;
   else if (result_.pose_margin < options_.min_margin)
     result_.ambiguity = Ambiguity::kPoseMargin;
+  else if (flat)
+    result_.ambiguity = Ambiguity::kSlides;
   else
     result_.status = RecognitionStatus::kRecognized;
   if (result_.status == RecognitionStatus::kAmbiguous && prior_.known) resolve_with_prior();

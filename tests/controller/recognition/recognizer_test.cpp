@@ -32,7 +32,7 @@ struct Scenes {
   std::vector<controller::testing::Scene> rooms;
 
   explicit Scenes(bool duplicate)
-      : map({4, 8, 8}, grid, controller::match::GlobalSearch::required_block(RecognizerOptions{}.search.search.window_cells)) {
+      : map({4, 8, 8}, grid, grid, controller::match::GlobalSearch::required_block(RecognizerOptions{}.search.search.window_cells)) {
     hal::Rng rng(42);
     for (int i = 0; i < 3; ++i) rooms.push_back(controller::testing::random_room(rng));
     Refusal why = Refusal::kNone;
