@@ -86,7 +86,7 @@ PoseUncertainty pose_uncertainty(const grid::EvidenceGrid& rec, const grid::Evid
       (tie(mid) ? lo : hi) = mid;
     }
     const double reach = hi;
-    u.flat = reach > o.probe_beyond_cells;
+    u.flat = reach >= o.probe_beyond_cells;
     // The larger of the fit and the probe: a plateau the quadratic smooths over, or a
     // curvature the whole-cell probe steps across.
     const double measured = std::max(reach, major);
