@@ -3,10 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <cstdio>
 
 #include "hal/io/config_error.hpp"
+#include "hal/io/text_format.hpp"
 
 namespace magellan::hal::io {
 
@@ -45,13 +45,10 @@ bool parse_double(std::string_view s, double& out) {
   return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(out);
 }
 
-std::string read_file(const std::string& path, bool& ok) {
-  std::ifstream in(path, std::ios::binary);
-  ok = static_cast<bool>(in);
-  if (!ok) return {};
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+int line_at(std::string_view text, std::size_t pos) {
+  int line = 1;
+  for (std::size_t i = 0; i < pos && i < text.size(); ++i) line += text[i] == '\n';
+  return line;
 }
 
 // Reads unsigned decimal header fields of a PGM, skipping whitespace and '#' comments.
@@ -96,6 +93,15 @@ class PgmCursor {
 }  // namespace
 
 MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
+  // An image or other binary file given as the YAML: say so instead of echoing its bytes.
+  if (const std::size_t b = first_binary_byte(text); b != std::string_view::npos) {
+    char byte[8];
+    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[b]));
+    throw ConfigError(source, line_at(text, b),
+                      std::string("is not a text file (byte ") + byte +
+                          "); a map YAML is a few 'key: value' lines (the image is the .pgm "
+                          "file it names)");
+  }
   MapYaml y;
   bool seen_image = false, seen_resolution = false, seen_origin = false;
   std::vector<std::string> seen;
@@ -114,14 +120,14 @@ MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
     const std::string key(trim(line.substr(0, colon)));
     const std::string_view value = trim(line.substr(colon + 1));
     for (const auto& k : seen)
-      if (k == key) fail("duplicate key '" + key + "'");
+      if (k == key) fail("duplicate key '" + printable(key) + "'");
     seen.push_back(key);
     const auto number = [&](double lo, double hi) {
       double v = 0.0;
       if (!parse_double(value, v)) fail("'" + key + "' must be a number");
       if (v < lo || v > hi)
-        fail("'" + key + "' = " + std::string(value) + " is out of range; expected " +
-             std::to_string(lo) + " to " + std::to_string(hi));
+        fail("'" + key + "' = " + printable(value) + " is out of range; expected " +
+             short_number(lo) + " to " + short_number(hi));
       return v;
     };
     if (key == "image") {
@@ -167,7 +173,7 @@ MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
       if (value != "trinary" && value != "scale")
         fail("'mode' must be trinary or scale (raw maps are not supported)");
     } else {
-      fail("unknown key '" + key + "'; expected one of: image, resolution, origin, negate, "
+      fail("unknown key '" + printable(key) + "'; expected one of: image, resolution, origin, negate, "
            "occupied_thresh, free_thresh, mode");
     }
   }
@@ -251,12 +257,6 @@ std::vector<std::uint8_t> occupied_cells(const PgmImage& image, const MapYaml& y
     occ[i] = p > yaml.occupied_thresh ? 1 : 0;
   }
   return occ;
-}
-
-bool read_whole_file(const std::string& path, std::string* out) {
-  bool ok = false;
-  *out = read_file(path, ok);
-  return ok;
 }
 
 }  // namespace magellan::hal::io

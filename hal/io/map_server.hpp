@@ -48,7 +48,4 @@ PgmImage parse_pgm(std::string_view bytes, const std::string& source);
 // negated), occupied when p > occupied_thresh. Row-major like the image (row 0 on top).
 std::vector<std::uint8_t> occupied_cells(const PgmImage& image, const MapYaml& yaml);
 
-// Reads a whole file; false when it cannot be opened.
-bool read_whole_file(const std::string& path, std::string* out);
-
 }  // namespace magellan::hal::io

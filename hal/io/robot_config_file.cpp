@@ -1,9 +1,8 @@
 #include "hal/io/robot_config_file.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include "hal/io/embedded_files.hpp"
+#include "hal/io/input_file.hpp"
 #include "hal/io/toml_reader.hpp"
 
 namespace magellan::hal::io {
@@ -58,11 +57,7 @@ RobotConfig parse_robot_config(std::string_view text, const std::string& source)
 }
 
 RobotConfig load_robot_config(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path, 0, "cannot open the robot configuration file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_robot_config(ss.str(), path);
+  return parse_robot_config(read_input_file(path, kMaxRobotConfigBytes, "robot configuration file"), path);
 }
 
 RobotConfig default_robot_config() {

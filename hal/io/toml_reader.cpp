@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "hal/io/text_format.hpp"
+
 namespace magellan::hal::io {
 
 namespace {
@@ -16,12 +18,10 @@ std::string type_name(const toml::node& n) {
     default: return "a date/time";
   }
 }
-std::string fmt(double v) {
-  std::string s = std::to_string(v);
-  while (s.size() > 1 && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
+std::string fmt(double v) { return short_number(v); }
+// Integers beyond 2^53 have no exact double: toml++ refuses to convert them, and a reader
+// that took the empty result for 0 would silently move a wall to the origin.
+constexpr std::int64_t kMaxExactInteger = std::int64_t{1} << 53;
 }  // namespace
 
 TomlReader::TomlReader(std::string_view text, std::string source_name)
@@ -83,13 +83,25 @@ std::vector<const toml::table*> TomlReader::tables(const toml::table& parent,
   return out;
 }
 
-double TomlReader::number(const toml::table& t, std::string_view key) const {
-  const toml::node& n = required(t, key);
-  if (auto v = n.value<double>(); v && (n.is_integer() || n.is_floating_point())) {
-    if (!std::isfinite(*v)) fail(&n, "'" + std::string(key) + "' must be a finite number");
-    return *v;
+double TomlReader::number_value(const toml::node& n, std::string_view what) const {
+  const std::string w(what);
+  if (const auto* i = n.as_integer()) {
+    const std::int64_t v = **i;
+    if (v > kMaxExactInteger || v < -kMaxExactInteger)
+      fail(&n, w + " = " + std::to_string(v) + " is too large: integers are read exactly only "
+                   "within +-2^53 (9007199254740992), and no quantity here is anywhere near it");
+    return static_cast<double>(v);
   }
-  fail(&n, "'" + std::string(key) + "' must be a number, found " + type_name(n));
+  if (const auto* d = n.as_floating_point()) {
+    if (!std::isfinite(**d))
+      fail(&n, w + " must be a finite number, found " + fmt(**d));
+    return **d;
+  }
+  fail(&n, w + " must be a number, found " + type_name(n));
+}
+
+double TomlReader::number(const toml::table& t, std::string_view key) const {
+  return number_value(required(t, key), "'" + std::string(key) + "'");
 }
 
 double TomlReader::number_or(const toml::table& t, std::string_view key, double fallback) const {
@@ -141,6 +153,27 @@ std::string TomlReader::string(const toml::table& t, std::string_view key) const
   if (!n.is_string()) fail(&n, "'" + std::string(key) + "' must be a string, found " + type_name(n));
   std::string s = **n.as_string();
   if (s.empty()) fail(&n, "'" + std::string(key) + "' must not be empty");
+  no_nul(n, key, s);
+  return s;
+}
+
+void TomlReader::no_nul(const toml::node& n, std::string_view key, std::string_view s) const {
+  // A NUL ends the string for every C interface it reaches (SQLite, the terminal).
+  if (const auto at = s.find('\0'); at != std::string_view::npos)
+    fail(&n, "'" + std::string(key) + "' contains a NUL character (\\u0000) after '" +
+                 printable(s.substr(0, at)) + "'");
+}
+
+std::string TomlReader::name(const toml::table& t, std::string_view key, std::size_t max_length) const {
+  std::string s = string(t, key);
+  const toml::node& n = *t.get(key);
+  for (const char c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
+      fail(&n, "'" + std::string(key) + "' '" + printable(s) + "' contains a control character; "
+                   "names are printable text");
+  if (s.size() > max_length)
+    fail(&n, "'" + std::string(key) + "' '" + printable(s) + "' is " + std::to_string(s.size()) +
+                 " bytes long; a name may be at most " + std::to_string(max_length) + " bytes");
   return s;
 }
 
@@ -156,6 +189,7 @@ std::vector<std::string> TomlReader::strings(const toml::table& t, std::string_v
   std::vector<std::string> out;
   for (const toml::node& e : *arr) {
     if (!e.is_string()) fail(&e, "'" + std::string(key) + "' must hold only strings, found " + type_name(e));
+    no_nul(e, key, **e.as_string());
     out.push_back(**e.as_string());
   }
   return out;
@@ -165,7 +199,8 @@ Vec2 TomlReader::point_value(const toml::node& n, std::string_view what) const {
   const toml::array* arr = n.as_array();
   if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
     fail(&n, "'" + std::string(what) + "' must be a point [x, y] in metres");
-  return {*(*arr)[0].value<double>(), *(*arr)[1].value<double>()};
+  const std::string w = "'" + std::string(what) + "'";
+  return {number_value((*arr)[0], w + " x"), number_value((*arr)[1], w + " y")};
 }
 
 Vec2 TomlReader::point(const toml::table& t, std::string_view key) const {
@@ -178,8 +213,25 @@ Pose2 TomlReader::pose(const toml::table& t, std::string_view key) const {
   if (!arr || arr->size() != 3 || !(*arr)[0].is_number() || !(*arr)[1].is_number() ||
       !(*arr)[2].is_number())
     fail(&n, "'" + std::string(key) + "' must be a pose [x_m, y_m, heading_deg]");
-  return {*(*arr)[0].value<double>(), *(*arr)[1].value<double>(),
-          wrap_angle(deg_to_rad(*(*arr)[2].value<double>()))};
+  const std::string w = "'" + std::string(key) + "'";
+  const double x = number_value((*arr)[0], w + " x"), y = number_value((*arr)[1], w + " y");
+  const double heading = number_value((*arr)[2], w + " heading");
+  // Wrapping keeps [-180, 180); a heading far outside one turn is a slip (radians for
+  // degrees, a lost decimal point) and would lose its precision in the wrap.
+  if (std::abs(heading) > kMaxHeadingDeg)
+    fail(&n, w + " heading " + fmt(heading) + " deg is out of range; expected -" +
+                 fmt(kMaxHeadingDeg) + " to " + fmt(kMaxHeadingDeg));
+  return {x, y, wrap_angle(deg_to_rad(heading))};
+}
+
+std::pair<double, double> TomlReader::pair(const toml::table& t, std::string_view key,
+                                          std::string_view shape) const {
+  const toml::node& n = required(t, key);
+  const toml::array* arr = n.as_array();
+  if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
+    fail(&n, "'" + std::string(key) + "' must be " + std::string(shape));
+  const std::string w = "'" + std::string(key) + "'";
+  return {number_value((*arr)[0], w + " [0]"), number_value((*arr)[1], w + " [1]")};
 }
 
 std::vector<Vec2> TomlReader::points(const toml::table& t, std::string_view key,

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "hal/io/config_error.hpp"
@@ -45,15 +46,25 @@ class TomlReader {
   std::int64_t integer_in_or(const toml::table& t, std::string_view key, std::int64_t lo,
                              std::int64_t hi, std::int64_t fallback) const;
   bool boolean_or(const toml::table& t, std::string_view key, bool fallback) const;
+  // A non-empty string without NUL characters.
   std::string string(const toml::table& t, std::string_view key) const;
+  // A string that names something: printable (no control characters) and at most
+  // max_length bytes.
+  std::string name(const toml::table& t, std::string_view key, std::size_t max_length) const;
   std::string string_or(const toml::table& t, std::string_view key, std::string fallback) const;
   std::vector<std::string> strings(const toml::table& t, std::string_view key) const;
 
   // [x, y] in metres.
   Vec2 point(const toml::table& t, std::string_view key) const;
   Vec2 point_value(const toml::node& n, std::string_view what) const;
-  // [x, y, theta_deg]: poses are written with the heading in degrees.
+  // [x, y, theta_deg]: poses are written with the heading in degrees, within
+  // +-kMaxHeadingDeg, and wrapped into [-pi, pi).
   Pose2 pose(const toml::table& t, std::string_view key) const;
+  static constexpr double kMaxHeadingDeg = 360.0;
+  // [a, b]: two finite numbers (shape describes them for the message, e.g. "[length_m, width_m]").
+  std::pair<double, double> pair(const toml::table& t, std::string_view key, std::string_view shape) const;
+  // A finite number (an integer within +-2^53, or a float); what names it in messages.
+  double number_value(const toml::node& n, std::string_view what) const;
   // [[x, y], [x, y], ...] with at least min_points points.
   std::vector<Vec2> points(const toml::table& t, std::string_view key, std::size_t min_points) const;
 
@@ -63,6 +74,7 @@ class TomlReader {
 
  private:
   const toml::node& required(const toml::table& t, std::string_view key) const;
+  void no_nul(const toml::node& n, std::string_view key, std::string_view s) const;
   std::string source_;
   toml::table root_;
 };

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "hal/io/config_error.hpp"
+#include "hal/io/input_file.hpp"
 
 namespace magellan::hal::sim {
 
@@ -49,17 +50,19 @@ std::vector<hal::Segment> boundary_segments(const std::vector<std::uint8_t>& occ
 FloorPlan load_floor_plan(const std::string& yaml_path) {
   FloorPlan fp;
   fp.yaml_path = yaml_path;
-  std::string text;
-  if (!hal::io::read_whole_file(yaml_path, &text)) throw ConfigError(yaml_path, 0, "cannot open the floor plan YAML file");
+  const std::string text = hal::io::read_input_file(yaml_path, hal::io::kMaxMapYamlBytes, "floor plan YAML file");
   fp.yaml = parse_map_yaml(text, yaml_path);
   const std::filesystem::path image(fp.yaml.image);
   fp.image_path = image.is_absolute()
       ? image.string()
       : (std::filesystem::path(yaml_path).parent_path() / image).string();
   std::string bytes;
-  if (!hal::io::read_whole_file(fp.image_path, &bytes))
-    throw ConfigError(yaml_path, fp.yaml.image_line,
-                      "cannot open the floor plan image '" + fp.image_path + "'");
+  try {
+    bytes = hal::io::read_input_file(fp.image_path, hal::io::kMaxPgmBytes, "floor plan image");
+  } catch (const hal::io::InputFileError& e) {
+    // The YAML's image line is where the fix goes.
+    throw ConfigError(yaml_path, fp.yaml.image_line, "the floor plan image '" + fp.image_path + "': " + e.message());
+  }
   const PgmImage img = parse_pgm(bytes, fp.image_path);
   fp.width = img.width;
   fp.height = img.height;

@@ -18,6 +18,10 @@ using hal::Pose2;
 using hal::Segment;
 using hal::Vec2;
 
+// Room and place names are at most this many bytes: the controller holds them inline
+// (controller::base::Name), so a longer one could only be refused or cut.
+inline constexpr std::size_t kMaxNameLength = 39;
+
 // A rectangle centred on pose; length_m along the pose's x axis, width_m along its y axis.
 struct Furniture {
   std::string name;
@@ -130,6 +134,9 @@ World parse_world(std::string_view toml_text, const std::string& source_name,
                   const std::string& base_dir);
 // Loads a world from a path, or a built-in world by name ("ncarai", "stanford").
 World load_world(const std::string& path_or_name);
+// True when load_world takes path_or_name for a built-in name (no '/', no ".toml" ending),
+// not a file.
+bool names_builtin_world(const std::string& path_or_name);
 // Names of the built-in worlds.
 std::vector<std::string> builtin_world_names();
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <tuple>
 
-#include "hal/io/embedded_files.hpp"
+#include "hal/io/input_file.hpp"
+#include "hal/io/text_format.hpp"
 #include "hal/sim/floor_plan.hpp"
 #include "hal/sim/world.hpp"
 #include "hal/sim/world_geometry.hpp"
@@ -22,17 +22,25 @@ namespace {
 constexpr double kMaxCoordinate_m = 1000.0;  // a sanity bound that catches unit slips (mm)
 constexpr double kMaxFurnitureSide_m = 20.0;
 constexpr double kMinDoorWidth_m = 0.05;
-constexpr const char* kBuiltinPrefix = "assets/worlds/";
+constexpr double kMinTourLeg_m = 0.01;
+// Names of furniture, doors, people, layouts and the world: only messages and hosts see them.
+constexpr std::size_t kMaxOtherNameLength = 255;
 
 std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.2f", v);
   return buf;
 }
+// A point as messages show it: two decimals for coordinates in range, a short exponent form
+// for the absurd ones (1e308 is not worth 309 digits).
 std::string at(Vec2 p) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.2f, %.2f)", p.x, p.y);
-  return buf;
+  auto one = [](double v) { return std::abs(v) < 1e6 ? num(v) : hal::io::short_number(v); };
+  std::string s = "(";  // appended, not added: GCC 12 warns falsely on "(" + string (bug 105329)
+  s += one(p.x);
+  s += ", ";
+  s += one(p.y);
+  s += ")";
+  return s;
 }
 
 class Parser {
@@ -47,7 +55,7 @@ class Parser {
                         "floor_plan"},
                  "the world file");
     w_.source = r_.source();
-    w_.name = r_.string(root, "name");
+    w_.name = r_.name(root, "name", kMaxOtherNameLength);
     w_.description = r_.string_or(root, "description", "");
     floor_plan(root);
     for (const toml::table* t : r_.tables(root, "wall", false)) wall(*t);
@@ -110,8 +118,9 @@ class Parser {
       r_.fail(n, what + " at " + at(p) + " lies inside furniture '" + f->name + "'");
     const double c = clearance(solids_, p);
     if (c < kSpotClearance_m)
-      r_.fail(n, what + " at " + at(p) + " is " + num(c) + " m from a wall, door or furniture; "
-                 "keep at least " + num(kSpotClearance_m) + " m clear (the robot's radius)");
+      r_.fail(n, what + " at " + at(p) + " is " + hal::io::number_beside(c, kSpotClearance_m) +
+                 " m from a wall, door or furniture; keep at least " + num(kSpotClearance_m) +
+                 " m clear (the robot's radius)");
   }
 
   void floor_plan(const toml::table& root) {
@@ -122,8 +131,14 @@ class Parser {
     const Pose2 placement = t->contains("pose") ? pose(*t, "pose") : Pose2{};
     const std::filesystem::path p(yaml);
     const std::string path = p.is_absolute() ? yaml : (std::filesystem::path(base_dir_) / p).string();
-    if (!std::ifstream(path)) r_.fail(t->get("yaml"), "cannot open the floor plan '" + path + "'");
-    const FloorPlan fp = load_floor_plan(path);
+    FloorPlan fp;
+    try {
+      fp = load_floor_plan(path);
+    } catch (const hal::io::InputFileError& e) {
+      // A YAML that cannot be read at all is the world file's fault, at its 'yaml' line.
+      if (e.file() != path) throw;
+      r_.fail(t->get("yaml"), "floor plan '" + path + "': " + e.message());
+    }
     for (const Segment& s : fp.segments)
       w_.walls.push_back({placement.apply(s.a), placement.apply(s.b)});
   }
@@ -146,19 +161,14 @@ class Parser {
                            const std::vector<Furniture>& existing) const {
     r_.only_keys(t, {"name", "pose", "size"}, where);
     Furniture f;
-    f.name = r_.string(t, "name");
+    f.name = r_.name(t, "name", kMaxOtherNameLength);
     unique(existing, f.name, t, "furniture");
     f.pose = pose(t, "pose");
     const toml::node* size = t.get("size");
-    if (!size) r_.fail(&t, "missing key 'size'");
-    const toml::array* arr = size->as_array();
-    if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
-      r_.fail(size, "'size' must be [length_m, width_m]");
-    f.length_m = *(*arr)[0].value<double>();
-    f.width_m = *(*arr)[1].value<double>();
+    std::tie(f.length_m, f.width_m) = r_.pair(t, "size", "[length_m, width_m]");
     for (double v : {f.length_m, f.width_m})
       if (!(v > 0.0 && v <= kMaxFurnitureSide_m))
-        r_.fail(size, "furniture '" + f.name + "' size " + num(v) + " m is out of range; expected "
+        r_.fail(size, "furniture '" + f.name + "' size " + hal::io::short_number(v) + " m is out of range; expected "
                       "above 0 and at most " + num(kMaxFurnitureSide_m) + " m");
     return f;
   }
@@ -166,7 +176,7 @@ class Parser {
   void door(const toml::table& t) {
     r_.only_keys(t, {"name", "span", "closed"}, "[[door]]");
     Door d;
-    d.name = r_.string(t, "name");
+    d.name = r_.name(t, "name", kMaxOtherNameLength);
     unique(w_.doors, d.name, t, "door");
     const auto pts = points(t, "span", 2);
     if (pts.size() != 2) r_.fail(t.get("span"), "'span' must be two points [[x, y], [x, y]]");
@@ -179,7 +189,7 @@ class Parser {
   void room(const toml::table& t) {
     r_.only_keys(t, {"name", "outline", "frame", "description"}, "[[room]]");
     Room rm;
-    rm.name = r_.string(t, "name");
+    rm.name = r_.name(t, "name", kMaxNameLength);
     unique(w_.rooms, rm.name, t, "room");
     rm.description = r_.string_or(t, "description", "");
     const auto pts = points(t, "outline", 3);
@@ -214,7 +224,7 @@ class Parser {
   void place(const toml::table& t) {
     r_.only_keys(t, {"name", "room", "pose", "description"}, "[[place]]");
     Place p;
-    p.name = r_.string(t, "name");
+    p.name = r_.name(t, "name", kMaxNameLength);
     unique(w_.places, p.name, t, "place");
     p.room = known_room(t).name;
     p.pose = pose(t, "pose");
@@ -252,7 +262,7 @@ class Parser {
     r_.only_keys(t, {"name", "path", "speed", "radius", "pause", "loop", "patience"},
                  "[[person]]");
     Person p;
-    p.name = r_.string(t, "name");
+    p.name = r_.name(t, "name", kMaxOtherNameLength);
     unique(w_.people, p.name, t, "person");
     const auto pts = points(t, "path", 1);
     for (const auto& q : pts) p.path.push_back(q.first);
@@ -285,7 +295,7 @@ class Parser {
   void layout(const toml::table& t) {
     r_.only_keys(t, {"name", "move", "add"}, "[[layout]]");
     Layout l;
-    l.name = r_.string(t, "name");
+    l.name = r_.name(t, "name", kMaxOtherNameLength);
     unique(w_.layouts, l.name, t, "layout");
     std::vector<std::pair<const Furniture*, const toml::node*>> changed;
     for (const toml::table* m : r_.tables(t, "move", false)) {
@@ -335,6 +345,12 @@ class Parser {
     const auto pts = points(root, "tour", 2);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       spot(pts[i].second, pts[i].first, nullptr, "tour point " + std::to_string(i + 1));
+      // A leg of no length is reached before it starts: a tour of such legs drives nowhere.
+      if (i > 0 && (pts[i].first - pts[i - 1].first).norm() < kMinTourLeg_m)
+        r_.fail(pts[i].second, "tour point " + std::to_string(i + 1) + " at " + at(pts[i].first) +
+                                   " repeats tour point " + std::to_string(i) +
+                                   "; consecutive tour points must be at least " +
+                                   num(kMinTourLeg_m) + " m apart");
       w_.tour.push_back(pts[i].first);
     }
     for (std::size_t i = 0; i + 1 < pts.size(); ++i) {
@@ -359,45 +375,6 @@ class Parser {
 World parse_world(std::string_view toml_text, const std::string& source_name,
                   const std::string& base_dir) {
   return Parser(toml_text, source_name, base_dir).run();
-}
-
-World load_world(const std::string& path_or_name) {
-  const bool is_name = path_or_name.find('/') == std::string::npos &&
-                       !(path_or_name.size() >= 5 &&
-                         path_or_name.compare(path_or_name.size() - 5, 5, ".toml") == 0);
-  if (is_name) {
-    const std::string asset = kBuiltinPrefix + path_or_name + ".toml";
-    const auto text = hal::io::find_embedded(asset);
-    if (!text) {
-      std::string names;
-      for (const auto& n : builtin_world_names()) names += (names.empty() ? "" : ", ") + n;
-      throw ConfigError(path_or_name, 0,
-                        "no built-in world of that name (built-in worlds: " + names +
-                            "); to load a file give a path ending in .toml or containing '/'");
-    }
-    return parse_world(*text, asset, kBuiltinPrefix);
-  }
-  std::ifstream in(path_or_name, std::ios::binary);
-  if (!in) throw ConfigError(path_or_name, 0, "cannot open the world file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  std::string dir = std::filesystem::path(path_or_name).parent_path().string();
-  return parse_world(ss.str(), path_or_name, dir.empty() ? "." : dir);
-}
-
-std::vector<std::string> builtin_world_names() {
-  std::vector<std::string> names;
-  const std::string_view prefix = kBuiltinPrefix, suffix = ".toml";
-  for (const auto& f : hal::io::embedded_assets()) {
-    const std::string_view p = f.path;
-    if (p.size() > prefix.size() + suffix.size() && p.substr(0, prefix.size()) == prefix &&
-        p.substr(p.size() - suffix.size()) == suffix) {
-      const std::string_view name = p.substr(prefix.size(), p.size() - prefix.size() - suffix.size());
-      if (name.find('/') == std::string_view::npos) names.emplace_back(name);
-    }
-  }
-  std::sort(names.begin(), names.end());
-  return names;
 }
 
 }  // namespace magellan::hal::sim
