@@ -7,53 +7,15 @@
 #include <memory>
 
 #include "storage/database.hpp"
+#include "storage/checker_detail.hpp"
 #include "storage/database_file.hpp"
-#include "storage/grid_table.hpp"
 #include "storage/migrations.hpp"
 
 namespace magellan::storage {
 
 namespace {
 
-class Checker {
- public:
-  Checker(CheckReport& report, const CheckOptions& options) : r_(report), opt_(options) {}
-
-  void item(const std::string& check, bool ok, const std::string& detail) {
-    r_.items.push_back({check, ok, detail});
-  }
-  void fault(const std::string& what) { r_.faults.push_back(r_.path + ": " + what); }
-
-  // Runs one check; an SQLite error inside it (a damaged page) is a fault of that check.
-  void run(const std::string& check, const std::function<void()>& body) {
-    try {
-      body();
-    } catch (const std::exception& e) {
-      item(check, false, "failed");
-      fault(check + " failed: " + e.what());
-    }
-  }
-
-  // Collects the rows of a query whose every row is a fault; returns the row count.
-  int faults_from(SQLite::Database& db, const std::string& sql,
-                  const std::function<std::string(SQLite::Statement&)>& describe) {
-    SQLite::Statement q(db, sql);
-    int n = 0;
-    while (q.executeStep()) {
-      if (n++ < opt_.max_messages_per_check) fault(describe(q));
-    }
-    if (n > opt_.max_messages_per_check)
-      fault("... and " + std::to_string(n - opt_.max_messages_per_check) + " more like it");
-    return n;
-  }
-
-  void counted(const std::string& check, int bad, const std::string& what_ok) {
-    item(check, bad == 0, bad == 0 ? what_ok : std::to_string(bad) + " bad");
-  }
-
-  CheckReport& r_;
-  const CheckOptions& opt_;
-};
+using detail::Checker;
 
 // Header-level judgement; false when the check cannot go on.
 bool check_file(Checker& c, const std::string& path) {
@@ -69,80 +31,7 @@ bool check_file(Checker& c, const std::string& path) {
 }
 
 void check_contents(Checker& c, SQLite::Database& db) {
-  c.run("integrity_check", [&] {
-    std::vector<std::string> rows;
-    SQLite::Statement q(db, "PRAGMA integrity_check(" +
-                                std::to_string(c.opt_.max_messages_per_check) + ")");
-    while (q.executeStep()) rows.push_back(q.getColumn(0).getString());
-    // A sound file answers with the single row "ok"; otherwise each row is one problem.
-    if (rows.size() == 1 && rows[0] == "ok") {
-      c.item("integrity_check", true, "ok");
-      return;
-    }
-    for (const std::string& row : rows) c.fault("integrity_check: " + row);
-    c.item("integrity_check", false, std::to_string(rows.size()) + " problems");
-  });
-  c.run("foreign_key_check", [&] {
-    c.counted("foreign_key_check",
-              c.faults_from(db, "PRAGMA foreign_key_check", [](SQLite::Statement& q) {
-                return "foreign_key_check: row " + q.getColumn(1).getString() + " of " +
-                       q.getColumn(0).getString() + " refers to a missing row of " +
-                       q.getColumn(2).getString();
-              }),
-              "ok");
-  });
-  c.run("rooms and places", [&] {
-    const int bad = c.faults_from(
-        db,
-        "SELECT 'room ''' || r.name || ''' refers to grid ' || r.grid_id || "
-        "CASE WHEN g.id IS NULL THEN ', which does not exist' ELSE ' of kind ' || g.kind END "
-        "FROM rooms r LEFT JOIN grids g ON g.id = r.grid_id "
-        "WHERE g.id IS NULL OR g.kind <> 'room' "
-        "UNION ALL SELECT 'place ''' || p.name || ''' refers to grid ' || p.grid_id || "
-        "CASE WHEN g.id IS NULL THEN ', which does not exist' ELSE ' of kind ' || g.kind END "
-        "FROM places p LEFT JOIN grids g ON g.id = p.grid_id "
-        "WHERE g.id IS NULL OR g.kind <> 'place' "
-        "UNION ALL SELECT 'place ''' || p.name || ''' refers to room ' || p.room_id || "
-        "', which does not exist' FROM places p LEFT JOIN rooms r ON r.id = p.room_id "
-        "WHERE r.id IS NULL",
-        [](SQLite::Statement& q) { return q.getColumn(0).getString(); });
-    c.counted("rooms and places", bad, "ok");
-  });
-  c.run("links", [&] {
-    const int bad = c.faults_from(
-        db,
-        "SELECT 'link ' || l.id || ' refers to place ' || "
-        "CASE WHEN a.id IS NULL THEN l.from_place ELSE l.to_place END || ', which does not exist' "
-        "FROM links l LEFT JOIN places a ON a.id = l.from_place "
-        "LEFT JOIN places b ON b.id = l.to_place WHERE a.id IS NULL OR b.id IS NULL "
-        "UNION ALL SELECT 'link event ' || e.id || ' refers to link ' || e.link_id || "
-        "', which does not exist' FROM link_events e LEFT JOIN links l ON l.id = e.link_id "
-        "WHERE l.id IS NULL",
-        [](SQLite::Statement& q) { return q.getColumn(0).getString(); });
-    c.counted("links", bad, "ok");
-  });
-  c.run("grid checksums", [&] {
-    SQLite::Statement q(db,
-                        "SELECT g.id, o.owner, g.encoding, g.version, g.width, g.height, g.data, "
-                        "g.checksum FROM grids g JOIN grid_owners o ON o.grid_id = g.id ORDER BY g.id");
-    int grids = 0, bad = 0;
-    while (q.executeStep()) {
-      ++grids;
-      const SQLite::Column blob = q.getColumn(6);
-      const std::string problem = grid_blob_problem(
-          q.getColumn(2).getString(), q.getColumn(3).getInt64(), q.getColumn(4).getInt(),
-          q.getColumn(5).getInt(), static_cast<const std::uint8_t*>(blob.getBlob()),
-          static_cast<std::size_t>(blob.getBytes()), q.getColumn(7).getInt64());
-      if (!problem.empty()) {
-        ++bad;
-        c.fault("grid " + q.getColumn(0).getString() + " (" + q.getColumn(1).getString() +
-                "): " + problem);
-      }
-    }
-    c.item("grid checksums", bad == 0,
-           bad == 0 ? std::to_string(grids) + " ok" : std::to_string(bad) + " of " +
-                                                          std::to_string(grids) + " bad");
-  });
+  detail::check_map_rows(c, db);
   c.run("contents", [&] {
     SQLite::Statement q(db,
                         "SELECT (SELECT count(*) FROM rooms), (SELECT count(*) FROM places), "

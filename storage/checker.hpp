@@ -31,4 +31,16 @@ struct CheckOptions {
 // Never throws for a bad file: every problem, including one SQLite reports, becomes a fault.
 CheckReport check_database(const std::string& path, const CheckOptions& options = {});
 
+class Database;
+
+// The map checks of check_database (references, grid checksums, row checksums, poses and
+// transforms, unfinished teaching) on an open database, in the caller's transaction. Faults
+// read exactly as check_database reports them.
+CheckReport check_map(Database& db, const CheckOptions& options = {});
+
+// Throws StorageError with the first fault check_map finds, so a map db check calls damaged
+// is never used ("... the stored map is damaged and was not used: grid 7 (place 'lab'):
+// checksum mismatch ...").
+void require_sound_map(Database& db);
+
 }  // namespace magellan::storage

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "hal/io/text_format.hpp"
+
 namespace magellan::storage {
 
 namespace cg = controller::grid;
@@ -32,6 +34,28 @@ void load_grid(const GridRecord& r, cg::EvidenceGrid& grid, const std::string& w
     throw std::invalid_argument(what + ": stored grid has the wrong number of cells");
   for (int y = 0; y < r.height; ++y)
     for (int x = 0; x < r.width; ++x) grid.set_log_odds(x, y, r.cells[static_cast<std::size_t>(y * r.width + x)]);
+}
+
+std::string controller_grid_problem(const GridRecord& r, const cg::EvidenceGridOptions& o, bool centred) {
+  using hal::io::short_number;
+  if (r.width != o.width || r.height != o.height || !(std::abs(r.resolution_m - o.resolution_m) <= 1e-9))
+    return "the grid is " + std::to_string(r.width) + " x " + std::to_string(r.height) + " cells at " +
+           short_number(r.resolution_m) + " m; the controller's grids are " + std::to_string(o.width) +
+           " x " + std::to_string(o.height) + " cells at " + short_number(o.resolution_m) + " m";
+  const double prior = cg::probability_from_log_odds(o.prior_log_odds);
+  if (!(std::abs(r.prior - prior) <= 1e-9))
+    return "the grid's prior is " + short_number(r.prior) + "; the controller's is " + short_number(prior);
+  // The controller keeps a room grid centred on the room's frame and ignores a stored origin,
+  // so an offset one would be used in the wrong place.
+  if (centred && !(std::hypot(r.origin.x, r.origin.y) <= 1e-6 && std::abs(r.origin.theta) <= 1e-9))
+    return "the grid is centred at (" + short_number(r.origin.x) + ", " + short_number(r.origin.y) +
+           ") m turned " + short_number(hal::rad_to_deg(r.origin.theta)) +
+           " deg in the room's frame; the controller's room grids are centred on the frame, unturned";
+  for (const std::int16_t c : r.cells)
+    if (c < o.min_log_odds || c > o.max_log_odds)
+      return "a cell holds log-odds " + std::to_string(c) + ", outside the controller's clamping bounds " +
+             std::to_string(o.min_log_odds) + " to " + std::to_string(o.max_log_odds);
+  return {};
 }
 
 MapRecord to_record(const cm::WorldMap& map) {
@@ -75,6 +99,8 @@ void load_map(const MapRecord& m, const std::vector<LinkRecord>& links, cm::Worl
   for (const RoomRecord& r : m.rooms) {
     const cm::RoomId i = map.add_room(r.name, &why);
     need(i.valid(), "room '" + r.name + "'");
+    if (const std::string p = controller_grid_problem(r.grid, map.room(i).grid.options(), true); !p.empty())
+      throw std::invalid_argument("room '" + r.name + "': " + p);
     load_grid(r.grid, map.room(i).grid, "room '" + r.name + "'");
     map.room(i).mapped = map.room(i).grid.count(cg::CellState::kOccupied) > 0;
   }

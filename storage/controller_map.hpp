@@ -3,6 +3,8 @@
 // and load it back into a new controller before its first tick.
 #pragma once
 
+#include <string>
+
 #include "controller/map/world_map.hpp"
 #include "storage/map_store.hpp"
 #include "storage/records.hpp"
@@ -14,6 +16,13 @@ GridRecord to_record(const controller::grid::EvidenceGrid& grid, const char* kin
 // Copies a stored grid's cells into grid; throws StorageError-free std::invalid_argument when
 // the sizes or resolution differ from the controller's grids.
 void load_grid(const GridRecord& record, controller::grid::EvidenceGrid& grid, const std::string& what);
+
+// Empty when the controller can use record as a grid of the geometry options gives: the same
+// cells and resolution, the same prior, cells within the clamping bounds, and, for a room grid
+// (centred), centred on its room's frame as the controller's room grids are. Otherwise what
+// does not fit, in words ("40 x 30 cells at 1000 m; the controller uses 128 x 128 at 0.119 m").
+std::string controller_grid_problem(const GridRecord& record, const controller::grid::EvidenceGridOptions& options,
+                                    bool centred);
 
 MapRecord to_record(const controller::map::WorldMap& map);
 std::vector<LinkRecord> links_of(const controller::map::WorldMap& map);

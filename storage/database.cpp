@@ -3,6 +3,10 @@
 #include <SQLiteCpp/Statement.h>
 #include <sqlite3.h>
 
+#include <unistd.h>
+
+#include <bit>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 
@@ -19,13 +23,29 @@ std::string hex32(std::uint32_t v) {
   return buf;
 }
 
+// Schema versions beyond this many past the latest are not taken for a newer magellan's: the
+// project adds a version or two a year, and a flipped bit in the header makes thousands.
+constexpr std::uint32_t kPlausibleNewerVersions = 8;
+
 // Refuses a schema this program cannot read, or a file another program owns. Called from the
 // header alone (before SQLite opens the file) and again through SQLite, which sees the WAL.
 void check_schema(const Database& db, std::uint32_t user_version, std::uint32_t application_id) {
   const auto latest = static_cast<std::uint32_t>(latest_schema_version());
+  // An id a bit or two away from magellan's is damage to a magellan file, not another program.
+  const int id_bits = std::popcount(application_id ^ kApplicationId);
+  if (application_id != 0 && id_bits > 0 && id_bits <= 2)
+    db.fail("has a damaged header: its application_id " + hex32(application_id) + " differs from " +
+            "magellan's " + hex32(kApplicationId) + " in " + std::to_string(id_bits) +
+            (id_bits == 1 ? " bit" : " bits") + ". The file was left untouched; restore it from a "
+            "copy, or run `magellan db check` to see what else is damaged");
   if (application_id != 0 && application_id != kApplicationId)
     db.fail("is an SQLite database of another program (application_id " + hex32(application_id) +
             "), not a magellan database; it was left untouched");
+  if (user_version > latest + kPlausibleNewerVersions)
+    db.fail("has schema version " + std::to_string(user_version) + " in its header, far beyond " +
+            "this program's " + std::to_string(latest) + ": the header is most likely damaged (a "
+            "newer magellan would be a version or two ahead). The file was left untouched; run "
+            "`magellan db check`, or restore it from a copy");
   if (user_version > latest)
     db.fail("was written by a newer magellan: schema version " + std::to_string(user_version) +
             ", this program understands versions up to " + std::to_string(latest) +
@@ -39,6 +59,28 @@ std::int64_t single_int(SQLite::Database& db, const char* sql) {
   SQLite::Statement q(db, sql);
   if (!q.executeStep()) return 0;
   return q.getColumn(0).getInt64();
+}
+
+// A file: URI for sqlite3_open_v2 (percent-encoding what URIs reserve).
+std::string file_uri(const std::string& path, const char* query) {
+  std::string uri = "file:";
+  for (const char c : path) {
+    const auto u = static_cast<unsigned char>(c);
+    if (std::isalnum(u) || c == '/' || c == '.' || c == '-' || c == '_' || c == '~') {
+      uri += c;
+    } else {
+      char esc[4];
+      std::snprintf(esc, sizeof esc, "%%%02X", u);
+      uri += esc;
+    }
+  }
+  return uri + "?" + query;
+}
+
+bool folder_writable(const std::string& path) {
+  std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  return ::access(folder.c_str(), W_OK) == 0;
 }
 
 int user_tables(SQLite::Database& db) {
@@ -57,6 +99,10 @@ Database::Database(std::string path, OpenMode mode, DatabaseOptions options)
       if (mode_ == OpenMode::kReadOnly) fail("no such file");
       break;
     case Kind::kEmpty:
+      if (mode_ == OpenMode::kReadOnly && options.accept_blank) {
+        blank_ = true;
+        return;
+      }
       if (mode_ == OpenMode::kReadOnly) fail("holds no magellan schema (the file is empty)");
       break;
     case Kind::kSqlite:
@@ -96,7 +142,16 @@ void Database::open_read_only(const DatabaseOptions& options) {
     // by a writable connection, so then stay strictly read-only.
     std::error_code ec;
     const bool hot_journal = std::filesystem::exists(path_ + "-journal", ec);
-    if (!hot_journal) {
+    const bool wal = std::filesystem::exists(path_ + "-wal", ec);
+    // In a folder this program cannot write (a read-only medium, another user's files) a WAL
+    // database cannot get its -shm index, and SQLite refuses even to read it. With no -wal
+    // beside it the file is the whole database and nobody can be writing it (a writer would
+    // need that -wal), so it may be opened as immutable: no locks, no -shm.
+    if (!folder_writable(path_) && !wal && !hot_journal) {
+      db_ = std::make_unique<SQLite::Database>(file_uri(path_, "immutable=1"),
+                                               SQLite::OPEN_READONLY | SQLite::OPEN_URI,
+                                               options.busy_timeout_ms);
+    } else if (!hot_journal) {
       try {
         db_ = std::make_unique<SQLite::Database>(path_, SQLite::OPEN_READWRITE,
                                                  options.busy_timeout_ms);
@@ -113,6 +168,11 @@ void Database::open_read_only(const DatabaseOptions& options) {
   opened_version_ = version;
   if (version == 0) {
     const int tables = guarded("cannot read the schema", [&] { return user_tables(*db_); });
+    if (tables == 0 && options.accept_blank) {
+      blank_ = true;
+      db_.reset();
+      return;
+    }
     fail("holds no magellan schema (user_version 0, " +
          (tables == 0 ? std::string("no tables") : std::to_string(tables) + " tables of another program") +
          ")");
@@ -177,6 +237,12 @@ Batch::Batch(Database& db) : db_(db) {
 
 void Batch::commit() {
   db_.guarded("cannot commit", [&] { tx_->commit(); });
+}
+
+ReadTransaction::ReadTransaction(Database& db) {
+  db.guarded("cannot begin a read", [&] {
+    tx_ = std::make_unique<SQLite::Transaction>(db.sql(), SQLite::TransactionBehavior::DEFERRED);
+  });
 }
 
 Atomic::Atomic(Database& db) : db_(db) {

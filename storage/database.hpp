@@ -31,6 +31,10 @@ struct DatabaseOptions {
   // Run SQLite's quick_check on open and refuse a damaged file (a few milliseconds for a map
   // database). `db check` turns it off to report the damage in detail instead.
   bool verify_on_open = true;
+  // Read only: take a file that is empty or holds an SQLite database with no tables and
+  // user_version 0 -- what a writer killed before its first commit leaves, and what opening
+  // for writing would initialise -- for a blank database (blank()) instead of refusing it.
+  bool accept_blank = false;
 };
 
 class Database {
@@ -48,6 +52,9 @@ class Database {
   OpenMode mode() const { return mode_; }
   // The schema version the file was at before this open (0 for a new file).
   int opened_version() const { return opened_version_; }
+  // Opened read only with accept_blank, the file holds no schema and no data: there is no
+  // connection (sql() must not be used).
+  bool blank() const { return blank_; }
 
   // The SQLiteCpp connection; stores run their statements on it.
   SQLite::Database& sql() { return *db_; }
@@ -74,6 +81,7 @@ class Database {
   std::string path_;
   OpenMode mode_;
   int opened_version_ = 0;
+  bool blank_ = false;
   std::unique_ptr<SQLite::Database> db_;  // owned connection
 };
 
@@ -91,6 +99,19 @@ class Batch {
 
  private:
   Database& db_;
+  std::unique_ptr<SQLite::Transaction> tx_;
+};
+
+// A read of several statements that must see one state of the file (a map and its links):
+// a writer committing meanwhile is seen wholly or not at all (WAL snapshot isolation).
+class ReadTransaction {
+ public:
+  explicit ReadTransaction(Database& db);
+  ~ReadTransaction() = default;  // ends the read
+  ReadTransaction(const ReadTransaction&) = delete;
+  ReadTransaction& operator=(const ReadTransaction&) = delete;
+
+ private:
   std::unique_ptr<SQLite::Transaction> tx_;
 };
 

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "hal/io/text_format.hpp"
 #include "storage/grid_codec.hpp"
+#include "storage/row_checksum.hpp"
 
 namespace magellan::storage {
 
@@ -32,12 +34,15 @@ std::string grid_record_problem(const GridRecord& g) {
   if (g.cells.size() != static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height))
     return "grid has " + std::to_string(g.cells.size()) + " cells, expected " +
            std::to_string(g.width) + " x " + std::to_string(g.height);
-  if (!(g.resolution_m > 0.0) || !std::isfinite(g.resolution_m))
-    return "grid resolution " + std::to_string(g.resolution_m) + " m must be positive";
+  if (!(g.resolution_m > 0.0 && g.resolution_m <= kMaxResolution_m))
+    return "grid resolution " + hal::io::short_number(g.resolution_m) + " m must be above 0 and at most " +
+           hal::io::short_number(kMaxResolution_m) + " m";
   if (!(g.prior > 0.0 && g.prior < 1.0))
     return "grid prior " + std::to_string(g.prior) + " must be inside (0, 1)";
-  if (!finite_pose(g.origin) || std::abs(g.origin.theta) > hal::kPi)
-    return "grid origin must be finite with theta in [-pi, pi]";
+  if (!finite_pose(g.origin) || std::abs(g.origin.theta) > hal::kPi ||
+      std::abs(g.origin.x) > kMaxCoordinate_m || std::abs(g.origin.y) > kMaxCoordinate_m)
+    return "grid origin must be finite, within +-" + hal::io::short_number(kMaxCoordinate_m) +
+           " m, with theta in [-pi, pi]";
   return {};
 }
 
@@ -47,8 +52,8 @@ std::int64_t insert_grid(Database& db, const GridRecord& g, const std::string& o
   return db.guarded("cannot write the grid of " + owner, [&] {
     SQLite::Statement q(db.sql(),
                         "INSERT INTO grids (kind, width, height, resolution_m, origin_x_m, "
-                        "origin_y_m, origin_theta_rad, prior, encoding, version, data, checksum) "
-                        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+                        "origin_y_m, origin_theta_rad, prior, encoding, version, data, checksum, "
+                        "row_checksum) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     q.bind(1, g.kind);
     q.bind(2, g.width);
     q.bind(3, g.height);
@@ -61,6 +66,7 @@ std::int64_t insert_grid(Database& db, const GridRecord& g, const std::string& o
     q.bind(10, static_cast<std::int64_t>(kGridBlobVersion));
     q.bindNoCopy(11, e.blob.data(), static_cast<int>(e.blob.size()));
     q.bind(12, static_cast<std::int64_t>(e.checksum));
+    q.bind(13, grid_row_checksum(g.kind, g.resolution_m, g.origin, g.prior));
     q.exec();
     return db.sql().getLastInsertRowid();
   });

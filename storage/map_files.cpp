@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hal/io/input_file.hpp"
 #include "hal/io/map_server.hpp"
 #include "storage/grid_table.hpp"
 #include "storage/storage_error.hpp"
@@ -26,13 +27,10 @@ void check_grid(const GridRecord& grid) {
     throw std::invalid_argument("cannot export the grid: " + p);
 }
 
-std::string read_whole(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw StorageError(path, "cannot open for reading");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw StorageError(path, "read failed");
-  return ss.str();
+std::string image_beside(const std::string& yaml_path, const hal::io::MapYaml& yaml) {
+  const std::filesystem::path image(yaml.image);
+  return image.is_absolute() ? image.string()
+                             : (std::filesystem::path(yaml_path).parent_path() / image).string();
 }
 
 void write_whole(const std::string& path, const std::string& bytes) {
@@ -81,10 +79,20 @@ std::string map_pgm_bytes(const GridRecord& grid) {
   return out;
 }
 
-std::string export_map_files(const GridRecord& grid, const std::string& yaml_path,
-                             const std::string& comment) {
+std::string export_image_path(const std::string& yaml_path) {
   std::filesystem::path image(yaml_path);
   image.replace_extension(".pgm");
+  return image.string();
+}
+
+std::string map_image_path(const std::string& yaml_path) {
+  const std::string text = hal::io::read_input_file(yaml_path, hal::io::kMaxMapYamlBytes, "map YAML file");
+  return image_beside(yaml_path, hal::io::parse_map_yaml(text, yaml_path));
+}
+
+std::string export_map_files(const GridRecord& grid, const std::string& yaml_path,
+                             const std::string& comment) {
+  const std::filesystem::path image(export_image_path(yaml_path));
   if (image == std::filesystem::path(yaml_path))
     throw StorageError(yaml_path, "the map YAML file must not end in .pgm");
   const std::string pgm = map_pgm_bytes(grid);
@@ -135,13 +143,10 @@ GridRecord grid_from_map_text(const std::string& yaml_text, const std::string& y
 }
 
 GridRecord import_map_files(const std::string& yaml_path, const MapImportOptions& options) {
-  const std::string yaml_text = read_whole(yaml_path);
-  const hal::io::MapYaml yaml = hal::io::parse_map_yaml(yaml_text, yaml_path);
-  const std::filesystem::path image(yaml.image);
-  const std::string image_path =
-      image.is_absolute() ? image.string()
-                          : (std::filesystem::path(yaml_path).parent_path() / image).string();
-  return grid_from_map_text(yaml_text, yaml_path, read_whole(image_path), image_path, options);
+  const std::string yaml_text = hal::io::read_input_file(yaml_path, hal::io::kMaxMapYamlBytes, "map YAML file");
+  const std::string image_path = image_beside(yaml_path, hal::io::parse_map_yaml(yaml_text, yaml_path));
+  const std::string pgm = hal::io::read_input_file(image_path, hal::io::kMaxPgmBytes, "map image");
+  return grid_from_map_text(yaml_text, yaml_path, pgm, image_path, options);
 }
 
 GridComparison compare_grids(const GridRecord& a, const GridRecord& b) {

@@ -38,6 +38,11 @@ std::string map_pgm_bytes(const GridRecord& grid);
 std::string export_map_files(const GridRecord& grid, const std::string& yaml_path,
                              const std::string& comment = "");
 
+// The image export_map_files writes beside yaml_path (the same stem, .pgm).
+std::string export_image_path(const std::string& yaml_path);
+// The image a map YAML names, resolved against the YAML's folder (reads and parses the YAML).
+std::string map_image_path(const std::string& yaml_path);
+
 // Reads a YAML + PGM pair as a grid. Throws hal::io::ConfigError (file:line) for a malformed
 // pair and StorageError for one that cannot be read.
 GridRecord import_map_files(const std::string& yaml_path, const MapImportOptions& options = {});

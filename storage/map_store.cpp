@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "storage/grid_table.hpp"
+#include "storage/row_checksum.hpp"
 
 namespace magellan::storage {
 
@@ -22,8 +23,10 @@ void check_name(Database& db, const std::string& kind, const std::string& name) 
 
 void check_pose(Database& db, const std::string& who, const hal::Pose2& p) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.theta) ||
-      std::abs(p.theta) > hal::kPi)
-    db.fail(who + ": pose must be finite with theta in [-pi, pi]");
+      std::abs(p.theta) > hal::kPi || std::abs(p.x) > kMaxCoordinate_m ||
+      std::abs(p.y) > kMaxCoordinate_m)
+    db.fail(who + ": pose must be finite, within +-" + std::to_string(static_cast<int>(kMaxCoordinate_m)) +
+            " m, with theta in [-pi, pi]");
 }
 
 void check_kind(Database& db, const std::string& who, const GridRecord& g, const char* kind) {
@@ -71,12 +74,14 @@ void MapStore::write_room(const RoomRecord& room) {
   db_.guarded("cannot write " + who, [&] {
     const std::int64_t old = select_id(db_, "SELECT grid_id FROM rooms WHERE name = ?", room.name);
     SQLite::Statement q(db_.sql(),
-                        "INSERT INTO rooms (name, grid_id, frame) VALUES (?, ?, ?) "
+                        "INSERT INTO rooms (name, grid_id, frame, row_checksum) VALUES (?, ?, ?, ?) "
                         "ON CONFLICT (name) DO UPDATE SET grid_id = excluded.grid_id, "
-                        "frame = excluded.frame");
+                        "frame = excluded.frame, row_checksum = excluded.row_checksum");
+    const std::string frame = room.frame.empty() ? "room/" + room.name : room.frame;
     q.bind(1, room.name);
     q.bind(2, grid);
-    q.bind(3, room.frame.empty() ? "room/" + room.name : room.frame);
+    q.bind(3, frame);
+    q.bind(4, room_row_checksum(room.name, frame, grid));
     q.exec();
     if (old != 0) delete_grid(db_, old);
   });
@@ -120,16 +125,18 @@ void MapStore::write_place(const PlaceRecord& place) {
   db_.guarded("cannot write " + who, [&] {
     const std::int64_t old = select_id(db_, "SELECT grid_id FROM places WHERE name = ?", place.name);
     SQLite::Statement q(db_.sql(),
-                        "INSERT INTO places (name, room_id, x_m, y_m, theta_rad, grid_id) "
-                        "VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (name) DO UPDATE SET "
+                        "INSERT INTO places (name, room_id, x_m, y_m, theta_rad, grid_id, row_checksum) "
+                        "VALUES (?, ?, ?, ?, ?, ?, ?) ON CONFLICT (name) DO UPDATE SET "
                         "room_id = excluded.room_id, x_m = excluded.x_m, y_m = excluded.y_m, "
-                        "theta_rad = excluded.theta_rad, grid_id = excluded.grid_id");
+                        "theta_rad = excluded.theta_rad, grid_id = excluded.grid_id, "
+                        "row_checksum = excluded.row_checksum");
     q.bind(1, place.name);
     q.bind(2, room);
     q.bind(3, place.pose_in_room.x);
     q.bind(4, place.pose_in_room.y);
     q.bind(5, place.pose_in_room.theta);
     q.bind(6, grid);
+    q.bind(7, place_row_checksum(place.name, room, place.pose_in_room, grid));
     q.exec();
     if (old != 0) delete_grid(db_, old);
   });
@@ -177,14 +184,16 @@ void MapStore::write_transform(const RoomTransform& t) {
   const std::int64_t from = room_id(t.from), to = room_id(t.to);
   db_.guarded("cannot write " + who, [&] {
     SQLite::Statement q(db_.sql(),
-                        "INSERT INTO room_transforms (from_room, to_room, x_m, y_m, theta_rad) "
-                        "VALUES (?, ?, ?, ?, ?) ON CONFLICT (from_room, to_room) DO UPDATE SET "
-                        "x_m = excluded.x_m, y_m = excluded.y_m, theta_rad = excluded.theta_rad");
+                        "INSERT INTO room_transforms (from_room, to_room, x_m, y_m, theta_rad, "
+                        "row_checksum) VALUES (?, ?, ?, ?, ?, ?) ON CONFLICT (from_room, to_room) "
+                        "DO UPDATE SET x_m = excluded.x_m, y_m = excluded.y_m, "
+                        "theta_rad = excluded.theta_rad, row_checksum = excluded.row_checksum");
     q.bind(1, from);
     q.bind(2, to);
     q.bind(3, t.from_to.x);
     q.bind(4, t.from_to.y);
     q.bind(5, t.from_to.theta);
+    q.bind(6, transform_row_checksum(from, to, t.from_to));
     q.exec();
   });
   atomic.release();
@@ -221,6 +230,30 @@ MapRecord MapStore::read_all() {
   for (const std::string& name : place_names()) m.places.push_back(*read_place(name));
   m.transforms = read_transforms();
   return m;
+}
+
+std::int64_t MapStore::generation() {
+  return db_.guarded("cannot read the map's generation", [&] {
+    SQLite::Statement q(db_.sql(), "SELECT generation FROM map_state WHERE id = 1");
+    if (!q.executeStep()) db_.fail("the map_state row is missing (a damaged schema)");
+    return q.getColumn(0).getInt64();
+  });
+}
+
+bool MapStore::teaching_unfinished() {
+  return db_.guarded("cannot read the map's state", [&] {
+    SQLite::Statement q(db_.sql(), "SELECT teaching FROM map_state WHERE id = 1");
+    if (!q.executeStep()) db_.fail("the map_state row is missing (a damaged schema)");
+    return q.getColumn(0).getInt() != 0;
+  });
+}
+
+void MapStore::set_teaching_unfinished(bool unfinished) {
+  db_.guarded("cannot write the map's state", [&] {
+    SQLite::Statement q(db_.sql(), "UPDATE map_state SET teaching = ? WHERE id = 1");
+    q.bind(1, unfinished ? 1 : 0);
+    q.exec();
+  });
 }
 
 void MapStore::replace_all(const MapRecord& map) {

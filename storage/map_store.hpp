@@ -47,6 +47,15 @@ class MapStore {
 
   MapRecord read_all();
 
+  // The map's generation (schema version 2): every change of a room, place, transform or grid
+  // advances it, whoever makes it. A writer that loaded the map compares it before writing
+  // back (host::save_room_grids), so two writers never interleave silently.
+  std::int64_t generation();
+  // True while a teach stores a new map grid by grid and has not finished (a kill leaves it
+  // set): such a map is not whole, and loading it is refused.
+  bool teaching_unfinished();
+  void set_teaching_unfinished(bool unfinished);
+
   // `--replace`: removes every room, place, grid and transform, and every link with its
   // history (links join places that no longer exist), then writes map; all in one step.
   // Runs and recognition results stay (their place references become NULL).

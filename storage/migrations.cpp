@@ -7,6 +7,7 @@
 #include "controller/base/fixed_string.hpp"
 #include "storage/database_file.hpp"
 #include "storage/records.hpp"
+#include "storage/row_checksum.hpp"
 
 namespace magellan::storage {
 
@@ -141,12 +142,48 @@ FROM grids g
 ORDER BY g.id;
 )sql";
 
+// Version 2. The map's generation: every change of a room, place, room transform or grid
+// advances it (triggers, so no writer can forget), and a writer that loaded the map earlier
+// (`localize --adapt on`) refuses to write back over a map that changed meanwhile. `teaching`
+// is 1 while `teach` stores a new map grid by grid: such a map is not whole and is never used.
+// Row checksums (storage/row_checksum.hpp) over every field of the map's rows other than the
+// grid cells, which have their own: a flipped byte in a pose or transform is found by
+// `db check`; the migration computes them for the rows already there.
+constexpr const char* kSchemaV2 = R"sql(
+CREATE TABLE map_state (
+  id         INTEGER PRIMARY KEY CHECK (id = 1),
+  generation INTEGER NOT NULL CHECK (generation >= 0),
+  teaching   INTEGER NOT NULL CHECK (teaching IN (0, 1))
+) STRICT;
+INSERT INTO map_state (id, generation, teaching) VALUES (1, 0, 0);
+
+CREATE TRIGGER rooms_insert AFTER INSERT ON rooms BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER rooms_update AFTER UPDATE ON rooms BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER rooms_delete AFTER DELETE ON rooms BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER places_insert AFTER INSERT ON places BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER places_update AFTER UPDATE ON places BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER places_delete AFTER DELETE ON places BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER room_transforms_insert AFTER INSERT ON room_transforms BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER room_transforms_update AFTER UPDATE ON room_transforms BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER room_transforms_delete AFTER DELETE ON room_transforms BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER grids_insert AFTER INSERT ON grids BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER grids_update AFTER UPDATE ON grids BEGIN UPDATE map_state SET generation = generation + 1; END;
+CREATE TRIGGER grids_delete AFTER DELETE ON grids BEGIN UPDATE map_state SET generation = generation + 1; END;
+
+ALTER TABLE grids ADD COLUMN row_checksum INTEGER;
+ALTER TABLE rooms ADD COLUMN row_checksum INTEGER;
+ALTER TABLE places ADD COLUMN row_checksum INTEGER;
+ALTER TABLE room_transforms ADD COLUMN row_checksum INTEGER;
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& migrations() {
   static const std::vector<Migration> list = {
       {"rooms, room transforms, grids, places, links, link events, runs, recognition results",
        kSchemaV1},
+      {"map generation, unfinished teaching, row checksums of grids, rooms, places and transforms",
+       kSchemaV2, fill_row_checksums},
   };
   return list;
 }
@@ -155,8 +192,10 @@ int latest_schema_version() { return static_cast<int>(migrations().size()); }
 
 void apply_migrations(SQLite::Database& db, int from_version) {
   const auto& list = migrations();
-  for (std::size_t v = static_cast<std::size_t>(from_version); v < list.size(); ++v)
+  for (std::size_t v = static_cast<std::size_t>(from_version); v < list.size(); ++v) {
     db.exec(list[v].sql);
+    if (list[v].after) list[v].after(db);
+  }
   // PRAGMA takes no bound parameters; both values are integers we format ourselves.
   db.exec("PRAGMA user_version = " + std::to_string(list.size()));
   db.exec("PRAGMA application_id = " + std::to_string(static_cast<std::int32_t>(kApplicationId)));

@@ -14,6 +14,9 @@ namespace magellan::storage {
 struct Migration {
   const char* summary;  // one line for logs and `db check`
   const char* sql;      // statements run inside the opening transaction
+  // Run after sql in the same transaction, for what SQL cannot compute (checksums of the
+  // rows already there); nullptr when there is nothing to do.
+  void (*after)(SQLite::Database& db) = nullptr;
 };
 
 const std::vector<Migration>& migrations();

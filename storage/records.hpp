@@ -13,6 +13,11 @@ namespace magellan::storage {
 
 inline constexpr std::size_t kMaxNameLength = 39;  // room and place names; fits base::Name
 inline constexpr int kMaxGridSide = 4096;           // cells; larger sides are refused as corrupt
+// |x| and |y| of every stored pose, transform and grid origin, m: a building fits well inside,
+// and world files have the same bound, so anything beyond is damage or a unit slip.
+inline constexpr double kMaxCoordinate_m = 1000.0;
+// Largest stored grid cell, m: an evidence grid of coarser cells holds no usable evidence.
+inline constexpr double kMaxResolution_m = 10.0;
 
 // An evidence grid (DESIGN.md section 5) as stored. Cell (cx, cy) is cells[cy * width + cx];
 // cx grows along the grid frame's x axis, cy along its y axis, and the grid frame's origin is

@@ -7,6 +7,7 @@
 
 #include "storage/checker.hpp"
 #include "storage/database_file.hpp"
+#include "storage/grid_codec.hpp"
 #include "storage/map_store.hpp"
 #include "storage/migrations.hpp"
 #include "tests/support/storage_test_util.hpp"
@@ -36,7 +37,7 @@ TEST_CASE("a new database gets the schema, WAL, foreign keys and full sync", "[u
   Database db(path, OpenMode::kReadWrite);
   CHECK(db.opened_version() == 0);
   CHECK(pragma(db, "user_version") == latest_schema_version());
-  CHECK(latest_schema_version() == 1);
+  CHECK(latest_schema_version() == 2);
   CHECK(static_cast<std::uint32_t>(pragma(db, "application_id")) == kApplicationId);
   CHECK(text_pragma(db, "journal_mode") == "wal");
   CHECK(pragma(db, "foreign_keys") == 1);
@@ -51,7 +52,7 @@ TEST_CASE("a new database gets the schema, WAL, foreign keys and full sync", "[u
     names.push_back(tables.getColumn(0).getString());
     CHECK(tables.getColumn(1).getInt() == 1);
   }
-  CHECK(names == std::vector<std::string>{"grids", "link_events", "links", "places",
+  CHECK(names == std::vector<std::string>{"grids", "link_events", "links", "map_state", "places",
                                           "recognition_results", "room_transforms", "rooms",
                                           "runs"});
   for (const char* view : {"link_confidence", "places_by_room", "grid_owners"}) {
@@ -74,6 +75,64 @@ TEST_CASE("reopening a current database migrates nothing and keeps its contents"
   CHECK(MapStore(again).room_names() == std::vector<std::string>{"lab"});
   Database ro(path, OpenMode::kReadOnly);
   CHECK(MapStore(ro).read_room("lab")->grid == room("lab", 1).grid);
+}
+
+// A version 1 database as the first release wrote it: its schema alone, and rows written by
+// SQL (version 1 had no row checksums), for the upgrade test.
+void write_version_1(const std::string& path) {
+  SQLite::Database raw(path, SQLite::OPEN_READWRITE | SQLite::OPEN_CREATE);
+  SQLite::Transaction tx(raw);
+  raw.exec(migrations()[0].sql);
+  raw.exec("PRAGMA user_version = 1");
+  raw.exec("PRAGMA application_id = " + std::to_string(static_cast<std::int32_t>(kApplicationId)));
+  for (int id = 1; id <= 3; ++id) {
+    const GridRecord g = test::sample_grid(id < 3 ? "room" : "place", 32, 32, static_cast<std::uint64_t>(id));
+    const EncodedGrid e = encode_grid_cells(g.width, g.height, g.cells);
+    SQLite::Statement q(raw, "INSERT INTO grids VALUES (?, ?, 32, 32, ?, ?, ?, ?, ?, ?, 1, ?, ?)");
+    q.bind(1, id);
+    q.bind(2, g.kind);
+    q.bind(3, g.resolution_m);
+    q.bind(4, g.origin.x);
+    q.bind(5, g.origin.y);
+    q.bind(6, g.origin.theta);
+    q.bind(7, g.prior);
+    q.bind(8, to_string(e.encoding));
+    q.bind(9, e.blob.data(), static_cast<int>(e.blob.size()));
+    q.bind(10, static_cast<std::int64_t>(e.checksum));
+    q.exec();
+  }
+  raw.exec("INSERT INTO rooms VALUES (1, 'lab', 1, 'room/lab'), (2, 'hall', 2, 'room/hall');");
+  raw.exec("INSERT INTO places VALUES (1, 'desk', 1, 1.5, -2.0, 0.5, 3);");
+  raw.exec("INSERT INTO room_transforms VALUES (1, 2, 3.0, 0.5, 0.25);");
+  tx.commit();
+}
+
+TEST_CASE("a version 1 database with a map is upgraded to version 2 with its rows checksummed",
+          "[unit]") {
+  test::TempDir dir;
+  const std::string path = dir.file("v1.db");
+  write_version_1(path);
+  {
+    Database db(path, OpenMode::kReadWrite);
+    CHECK(db.opened_version() == 1);
+    CHECK(pragma(db, "user_version") == 2);
+    MapStore maps(db);
+    CHECK_FALSE(maps.teaching_unfinished());
+    const auto desk = maps.read_place("desk");
+    REQUIRE(desk);
+    CHECK(desk->pose_in_room == hal::Pose2{1.5, -2.0, 0.5});
+    CHECK(desk->grid.cells == test::sample_grid("place", 32, 32, 3).cells);
+    CHECK(maps.read_transform("lab", "hall")->from_to == hal::Pose2{3.0, 0.5, 0.25});
+  }
+  const CheckReport r = check_database(path);
+  for (const std::string& f : r.faults) UNSCOPED_INFO(f);
+  CHECK(r.ok());
+  // From now on every change of the map advances its generation.
+  Database db(path, OpenMode::kReadWrite);
+  MapStore maps(db);
+  const std::int64_t before = maps.generation();
+  maps.write_room(room("lab", 9));
+  CHECK(maps.generation() > before);
 }
 
 TEST_CASE("migrations run inside the caller's transaction and vanish with its rollback", "[unit]") {
@@ -136,7 +195,8 @@ TEST_CASE("a database of a newer schema is refused and left untouched", "[unit]"
     } catch (const StorageError& e) {
       CHECK(e.file() == path);
       CHECK_THAT(e.what(), Catch::Contains("newer magellan") &&
-                               Catch::Contains("schema version 2") && Catch::Contains("untouched"));
+                               Catch::Contains("schema version " + std::to_string(latest_schema_version() + 1)) &&
+                               Catch::Contains("untouched"));
     }
   }
   const CheckReport report = check_database(path);
