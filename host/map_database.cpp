@@ -4,7 +4,9 @@
 #include <ctime>
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
+#include "storage/checker.hpp"
 #include "storage/controller_map.hpp"
 #include "storage/database.hpp"
 #include "storage/map_store.hpp"
@@ -28,6 +30,12 @@ std::string utc_now() {
 }
 
 namespace {
+// A file a killed writer left before its first commit holds no map, like a missing one.
+storage::DatabaseOptions reading() {
+  storage::DatabaseOptions o;
+  o.accept_blank = true;
+  return o;
+}
 void start_run(storage::Database& db, const RunInfo& run) {
   storage::RunStore(db).start_run(
       storage::RunRecord{0, utc_now(), run.world, run.seed, MAGELLAN_VERSION, run.options});
@@ -39,16 +47,31 @@ storage::RoomRecord room_record(const controller::map::Room& room) {
 
 bool has_taught_map(const std::string& db_path) {
   if (db_path.empty() || !std::filesystem::exists(db_path)) return false;
-  storage::Database db(db_path, storage::OpenMode::kReadOnly);
-  return storage::MapStore(db).has_map();
+  storage::Database db(db_path, storage::OpenMode::kReadOnly, reading());
+  return !db.blank() && storage::MapStore(db).has_map();
+}
+
+StoredMap stored_map(const std::string& db_path) {
+  if (db_path.empty() || !std::filesystem::exists(db_path)) return StoredMap::kNone;
+  storage::Database db(db_path, storage::OpenMode::kReadOnly, reading());
+  if (db.blank()) return StoredMap::kNone;
+  storage::ReadTransaction read(db);
+  storage::MapStore maps(db);
+  if (maps.teaching_unfinished()) return StoredMap::kUnfinished;
+  return maps.has_map() ? StoredMap::kWhole : StoredMap::kNone;
 }
 
 bool load_taught_map(const std::string& db_path, const MapExpectation& expected,
-                     controller::core::Controller& ctl) {
+                     controller::core::Controller& ctl, std::int64_t* generation) {
   if (db_path.empty() || !std::filesystem::exists(db_path)) return false;
-  storage::Database db(db_path, storage::OpenMode::kReadOnly);
+  storage::Database db(db_path, storage::OpenMode::kReadOnly, reading());
+  if (db.blank()) return false;
+  // One snapshot for the checks, the map, its links and its generation: a writer committing
+  // meanwhile is either wholly in what is loaded or not at all.
+  storage::ReadTransaction read(db);
   storage::MapStore maps(db);
   if (!maps.has_map()) return false;
+  storage::require_sound_map(db);  // what `db check` would call damaged is never used
   const storage::MapRecord m = maps.read_all();
   for (const std::string& name : expected.places) {
     const bool found = std::any_of(m.places.begin(), m.places.end(),
@@ -59,6 +82,7 @@ bool load_taught_map(const std::string& db_path, const MapExpectation& expected,
                                "another file, or teach again with --replace");
   }
   const std::vector<storage::LinkRecord> links = storage::NetworkStore(db).read_links();
+  if (generation) *generation = maps.generation();
   try {
     ctl.load([&](controller::map::WorldMap& map) { storage::load_map(m, links, map); });
   } catch (const std::invalid_argument& e) {
@@ -70,36 +94,64 @@ bool load_taught_map(const std::string& db_path, const MapExpectation& expected,
 struct TeachingWriter::Impl {
   storage::Database db;
   storage::MapStore maps{db};
-  explicit Impl(const std::string& path) : db(path, storage::OpenMode::kReadWrite) {}
+  bool replace;
+  RunInfo run;
+  std::int64_t generation = 0;  // the map's generation after this writer's last write
+  Impl(const std::string& path, bool replace, RunInfo run)
+      : db(path, storage::OpenMode::kReadWrite), replace(replace), run(std::move(run)) {}
+
+  // Nobody else may have changed the map since this writer's last write: two teaches into one
+  // file would otherwise interleave their grids silently.
+  void check_unchanged() {
+    const std::int64_t now = maps.generation();
+    if (now != generation)
+      throw std::runtime_error(db.path() + ": the map was changed by another program while this "
+                               "teach was writing it (generation " + std::to_string(generation) +
+                               " became " + std::to_string(now) + "); teaching stopped");
+  }
 };
 
 TeachingWriter::TeachingWriter(const std::string& db_path, bool replace, const RunInfo& run)
-    : impl_(std::make_unique<Impl>(db_path)) {
-  if (impl_->maps.has_map() && !replace)
-    throw std::runtime_error(db_path + ": already holds a taught map; pass --replace to overwrite it");
+    : impl_(std::make_unique<Impl>(db_path, replace, run)) {
   storage::Batch batch(impl_->db);
-  start_run(impl_->db, run);
-  if (replace) impl_->maps.replace_all(storage::MapRecord{});
+  // A map whose teaching never finished is no map: teaching starts it over without --replace.
+  const bool unfinished = impl_->maps.teaching_unfinished();
+  if (impl_->maps.has_map() && !unfinished && !replace)
+    throw std::runtime_error(db_path + ": already holds a taught map; pass --replace to overwrite it");
+  if (!replace) {
+    // A first map is stored as it is taught, marked unfinished until finish().
+    start_run(impl_->db, run);
+    if (unfinished) impl_->maps.replace_all(storage::MapRecord{});
+    impl_->maps.set_teaching_unfinished(true);
+  }
+  // With --replace nothing is written before finish(): the old map stays whole until the new
+  // one takes its place in one transaction.
+  impl_->generation = impl_->maps.generation();
   batch.commit();
 }
 
 TeachingWriter::~TeachingWriter() = default;
 
 void TeachingWriter::on_event(const Event& e, const controller::core::Controller& ctl) {
+  if (impl_->replace) return;
   const controller::map::WorldMap& map = ctl.map();
   if (const auto* v = e.get<ViewpointAdded>()) {
     storage::Batch batch(impl_->db);
+    impl_->check_unchanged();
     impl_->maps.write_room(room_record(map.room(v->room)));
+    impl_->generation = impl_->maps.generation();
     batch.commit();
   } else if (const auto* t = e.get<PlaceTaught>()) {
     const controller::map::Place& p = map.place(t->place);
     const controller::map::Room& room = map.room(p.room);
     storage::Batch batch(impl_->db);
+    impl_->check_unchanged();
     if (!impl_->maps.read_room(std::string(room.name.view())))  // a room with no viewpoint yet
       impl_->maps.write_room(room_record(room));
     impl_->maps.write_place(storage::PlaceRecord{std::string(p.name.view()),
                                                  std::string(room.name.view()), p.pose_in_room,
                                                  storage::to_record(p.grid, "place", p.pose_in_room)});
+    impl_->generation = impl_->maps.generation();
     batch.commit();
   }
 }
@@ -107,20 +159,35 @@ void TeachingWriter::on_event(const Event& e, const controller::core::Controller
 void TeachingWriter::finish(const controller::core::Controller& ctl) {
   storage::Batch batch(impl_->db);
   const storage::MapRecord m = storage::to_record(ctl.map());
-  for (const auto& r : m.rooms) impl_->maps.write_room(r);
-  for (const auto& p : m.places) impl_->maps.write_place(p);
-  for (const auto& t : m.transforms) impl_->maps.write_transform(t);
+  if (impl_->replace) {
+    start_run(impl_->db, impl_->run);
+    impl_->maps.replace_all(m);
+  } else {
+    impl_->check_unchanged();
+    for (const auto& r : m.rooms) impl_->maps.write_room(r);
+    for (const auto& p : m.places) impl_->maps.write_place(p);
+    for (const auto& t : m.transforms) impl_->maps.write_transform(t);
+  }
   storage::NetworkStore net(impl_->db);
   for (const storage::LinkRecord& l : storage::links_of(ctl.map())) net.upsert_link(l);
+  impl_->maps.set_teaching_unfinished(false);
   batch.commit();
 }
 
 void save_room_grids(const std::string& db_path, const RunInfo& run,
-                     const controller::core::Controller& ctl) {
+                     const controller::core::Controller& ctl, std::int64_t loaded_generation) {
   storage::Database db(db_path, storage::OpenMode::kReadWrite);
   storage::MapStore maps(db);
-  if (!maps.has_map()) throw std::runtime_error(db_path + ": holds no taught map to update");
+  // Under the write lock: what is compared is what is overwritten.
   storage::Batch batch(db);
+  if (!maps.has_map()) throw std::runtime_error(db_path + ": holds no taught map to update");
+  const std::int64_t now = maps.generation();
+  if (now != loaded_generation)
+    throw std::runtime_error(
+        db_path + ": the stored map changed after it was loaded (generation " +
+        std::to_string(loaded_generation) + " became " + std::to_string(now) +
+        ": taught again, imported or adapted by another run); the adapted room grids were not "
+        "written, so the newer map stays as it is");
   start_run(db, run);
   const std::vector<std::string> stored = maps.room_names();
   const controller::map::WorldMap& map = ctl.map();
@@ -137,13 +204,14 @@ void save_taught_map(const std::string& db_path, bool replace, const RunInfo& ru
                      const controller::core::Controller& ctl) {
   storage::Database db(db_path, storage::OpenMode::kReadWrite);
   storage::MapStore maps(db);
-  if (maps.has_map() && !replace)
-    throw std::runtime_error(db_path + ": already holds a taught map; pass --replace to overwrite it");
   storage::Batch batch(db);
+  if (maps.has_map() && !maps.teaching_unfinished() && !replace)
+    throw std::runtime_error(db_path + ": already holds a taught map; pass --replace to overwrite it");
   start_run(db, run);
   maps.replace_all(storage::to_record(ctl.map()));
   storage::NetworkStore net(db);
   for (const storage::LinkRecord& l : storage::links_of(ctl.map())) net.upsert_link(l);
+  maps.set_teaching_unfinished(false);
   batch.commit();
 }
 

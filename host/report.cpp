@@ -3,9 +3,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -66,11 +67,23 @@ toml::table summary_json(const Summary& s) {
 }
 
 void write_json(const std::string& path, const toml::table& figures) {
-  std::ofstream out(path, std::ios::trunc);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << toml::json_formatter{figures} << '\n';
-  out.close();
-  if (!out) throw std::runtime_error(path + ": write failed");
+  std::ostringstream text;
+  text << toml::json_formatter{figures} << '\n';
+  write_text(path, text.str());
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  // stdio rather than a stream: it keeps errno, so the message can say why (disk full, ...).
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
+  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  const int write_errno = errno;
+  // The close flushes what is buffered: a full disk often shows only here.
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed)
+    throw std::runtime_error(path + ": write failed: " + std::strerror(wrote ? errno : write_errno) +
+                             "; the file is incomplete");
 }
 
 Progress::Progress(std::string label, std::uint64_t total)

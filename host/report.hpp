@@ -39,6 +39,9 @@ toml::table summary_json(const Summary& s);
 
 // Writes a table as pretty JSON to path; throws std::runtime_error naming the file on failure.
 void write_json(const std::string& path, const toml::table& figures);
+// Writes text (a CSV, say) to path, checking every write and the close; throws
+// std::runtime_error naming the file and the reason ("No space left on device").
+void write_text(const std::string& path, const std::string& text);
 
 // A one-line progress display on stderr, shown only when stderr is a terminal.
 class Progress {

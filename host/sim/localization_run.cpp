@@ -112,7 +112,8 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
   controller::core::Controller ctl(robot, options);
   RunLoop loop(simulator, ctl);
   LocalizationRun res;
-  res.loaded = load_or_teach(o.db, simulator, loop).loaded;
+  const TeachReport taught = load_or_teach(o.db, simulator, loop);
+  res.loaded = taught.loaded;
   const hal::sim::Layout* layout = nullptr;
   if (!o.layout.empty()) {
     simulator.apply_layout(o.layout);
@@ -154,6 +155,10 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
     const controller::core::Snapshot& s = ctl.snapshot();
     if (!s.active_room.valid()) continue;
     const hal::sim::Room* room = world.find_room(ctl.map().room(s.active_room).name.view());
+    if (!room)  // a stored map's room the world lacks: no truth to compare with
+      throw std::runtime_error(world.source + ": has no room '" +
+                               std::string(ctl.map().room(s.active_room).name.view()) +
+                               "', the active room of the loaded map");
     const hal::Pose2 truth = room->frame.inverse() * truth_world;
     const hal::Pose2& est = s.odometry.pose;
     const double d = simulator.stats().distance_m;
@@ -167,7 +172,7 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
   collect(ctl, correction_sum, res);
   // What the map learned outlives the run: the adapted room grids go back to the database.
   if (o.localize && o.adapt && res.loaded)
-    save_room_grids(o.db, RunInfo{world.name, o.seed, "localize --adapt on"}, ctl);
+    save_room_grids(o.db, RunInfo{world.name, o.seed, "localize --adapt on"}, ctl, taught.map_generation);
   return res;
 }
 

@@ -7,6 +7,9 @@
 
 namespace magellan::host::sim {
 
+static_assert(hal::sim::kMaxNameLength == controller::base::Name::kMaxLength,
+              "world files must refuse the room and place names the controller cannot hold");
+
 namespace command = controller::core::command;
 using controller::core::Command;
 using controller::core::CommandRejected;
@@ -162,7 +165,7 @@ void apply_network(RunLoop& loop, const TeachReport& taught, const RunLoop::Even
 
 TeachReport load_or_teach(const std::string& db_path, hal::sim::Simulator& sim, RunLoop& loop) {
   TeachReport r;
-  if (load_taught_map(db_path, expectation_of(sim.world()), loop.controller())) {
+  if (load_taught_map(db_path, expectation_of(sim.world()), loop.controller(), &r.map_generation)) {
     r.loaded = true;
     r.rooms = loop.controller().map().room_count();
     r.places = loop.controller().map().place_count();

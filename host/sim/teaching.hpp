@@ -26,6 +26,7 @@ struct TeachReport {
   int sonar_dropped = 0;            // ... of which beyond the laser's nearest surface (dropped)
   double simulated_seconds = 0.0;   // all teaching
   bool loaded = false;              // the map came from a database, not from teaching
+  std::int64_t map_generation = 0;  // ... and its generation there (host::save_room_grids)
 };
 
 // Controller options sized for a world: capacities from its rooms, places and links, with room

@@ -44,6 +44,7 @@ TourRun run_tour(const hal::sim::World& world, const hal::RobotConfig& robot, do
     if (progress) progress(t + 1, ticks);
   }
   r.stats = simulator.stats();
+  r.simulated_s = static_cast<double>(ticks) * robot.period_s();
   const hal::Pose2 odo = simulator.encoder_pose();
   const hal::Pose2 truth = simulator.truth().pose;
   r.odometry_error_m = std::hypot(odo.x - truth.x, odo.y - truth.y);

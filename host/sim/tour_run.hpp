@@ -15,6 +15,7 @@ struct TourRun {
   double odometry_error_m = 0.0;
   double odometry_heading_error_deg = 0.0;
   std::uint64_t goals_reached = 0, goals_failed = 0, bumps = 0;
+  double simulated_s = 0.0;  // whole control periods driven: `seconds` rounded to the period
 };
 
 // Drives the tour for `seconds` of simulated time; progress(ticks done, ticks in all).

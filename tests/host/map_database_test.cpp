@@ -31,7 +31,8 @@ TEST_CASE("room grids adapted while driving are written back to the database and
   }
   Controller taught(rig.sim.config(), ControllerOptions{});
   REQUIRE(host::load_taught_map(db, ncarai, taught));
-  REQUIRE(host::load_taught_map(db, ncarai, rig.ctl));
+  std::int64_t generation = -1;
+  REQUIRE(host::load_taught_map(db, ncarai, rig.ctl, &generation));
   // Back and forth in the library from the start.
   host::sim::put_down(rig.sim, rig.sim.world().start);
   rig.submit(command::set_pose(rig.in_room("library", rig.sim.world().start), "library"));
@@ -50,7 +51,7 @@ TEST_CASE("room grids adapted while driving are written back to the database and
   REQUIRE(ctl.localizer().stats().accepted > 5);
   REQUIRE(ctl.localizer().stats().adapted_cells > 0);
 
-  host::save_room_grids(db, {"ncarai", 4, "localize --adapt on"}, ctl);
+  host::save_room_grids(db, {"ncarai", 4, "localize --adapt on"}, ctl, generation);
   Controller reloaded(rig.sim.config(), ControllerOptions{});
   REQUIRE(host::load_taught_map(db, ncarai, reloaded));
   int changed = 0;

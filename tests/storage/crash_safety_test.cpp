@@ -1,14 +1,15 @@
-// Crash safety: a writer process is killed with SIGKILL at random moments while it commits
-// taught grids and link outcomes. After every kill the database must open, pass db check, hold
-// every transaction the writer reported as committed, and hold no transaction in part.
+// Crash safety: a writer process is killed with SIGKILL at random moments while it commits.
+// After every kill the database must open, pass db check, hold every transaction the writer
+// reported as committed, and hold no transaction in part.
 //
-// Each transaction k writes one self-checking group: place g<k> with its grid, a rewrite of
-// the room grid, the link g<k-1> -> g<k>, and outcome k of the link hub_a -> hub_b (tick k).
-// Every value is a function of k, so the parent can tell exactly what must be there.
-#include <fcntl.h>
+// First the stores themselves: each transaction k writes one self-checking group: place g<k>
+// with its grid, a rewrite of the room grid, the link g<k-1> -> g<k>, and outcome k of the link
+// hub_a -> hub_b (tick k). Every value is a function of k, so the parent can tell exactly what
+// must be there. Then the two writes that replace what a map holds: `teach --replace` swapping
+// a whole map, and `localize --adapt on` writing adapted room grids back. Killed at any moment,
+// the file holds the old map or the new one, whole: db check passes and the map loads.
 #include <signal.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <SQLiteCpp/Statement.h>
@@ -16,12 +17,18 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <map>
 
+#include "host/map_database.hpp"
 #include "storage/checker.hpp"
+#include "storage/controller_map.hpp"
 #include "storage/database.hpp"
 #include "storage/map_store.hpp"
 #include "storage/network_store.hpp"
+#include "tests/support/kill_cycle.hpp"
+#include "tests/support/map_fixtures.hpp"
 #include "tests/support/storage_test_util.hpp"
 
 namespace magellan::storage {
@@ -44,10 +51,7 @@ PlaceRecord place(std::int64_t k) {
 LinkOutcome outcome(std::int64_t k) { return k % 3 == 0 ? LinkOutcome::kFailure : LinkOutcome::kSuccess; }
 double confidence(std::int64_t k) { return k == 0 ? 1.0 : 0.05 + 0.01 * static_cast<double>((k * 37) % 95); }
 
-void write_line(int fd, const std::string& s) {
-  // One write of a short line to a pipe is atomic: the parent sees all of it or none.
-  if (::write(fd, s.data(), s.size()) < 0) _exit(5);
-}
+using magellan::test::report_line;
 
 // The writer child. Free of Catch2: it only touches the storage library and the pipe.
 [[noreturn]] void writer(const std::string& path, int fd) {
@@ -74,10 +78,10 @@ void write_line(int fd, const std::string& s) {
       net.upsert_link({k == 1 ? "hub_b" : group_place(k - 1), group_place(k), 0.5, 0, 0});
       net.apply_outcome(0, k, "hub_a", "hub_b", outcome(k), confidence(k));
       batch.commit();
-      write_line(fd, std::to_string(k) + "\n");
+      report_line(fd, std::to_string(k) + "\n");
     }
   } catch (const std::exception& e) {
-    write_line(fd, std::string("E ") + e.what() + "\n");
+    report_line(fd, std::string("E ") + e.what() + "\n");
     _exit(3);
   }
 }
@@ -153,33 +157,14 @@ KillStats run_kill_cycles(int cycles, std::uint64_t seed, int max_delay_us) {
   hal::Rng rng(seed);
   KillStats s;
   for (int cycle = 0; cycle < cycles; ++cycle) {
-    int fds[2];
-    REQUIRE(::pipe(fds) == 0);
-    const pid_t pid = ::fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-      ::close(fds[0]);
-      writer(path, fds[1]);
-    }
-    ::close(fds[1]);
     // The kill comes after 0, 1 or 2 reported commits and a random delay, so it lands in the
     // writer's start-up as well as anywhere in later transactions, however fast the build.
     const auto wait_commits = static_cast<std::size_t>(rng.below(3));
     const auto delay_us = static_cast<long>(rng.below(static_cast<std::uint64_t>(max_delay_us)));
-    std::string out;
-    char buf[4096];
-    while (static_cast<std::size_t>(std::count(out.begin(), out.end(), '\n')) < wait_commits) {
-      const ssize_t n = ::read(fds[0], buf, sizeof buf);
-      if (n <= 0) break;  // the writer died on its own: reported below
-      out.append(buf, static_cast<std::size_t>(n));
-    }
-    timespec ts{delay_us / 1000000, (delay_us % 1000000) * 1000};
-    ::nanosleep(&ts, nullptr);
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    REQUIRE(::waitpid(pid, &status, 0) == pid);
-    for (ssize_t n; (n = ::read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<std::size_t>(n));
-    ::close(fds[0]);
+    const magellan::test::KillCycle kc =
+        magellan::test::kill_cycle([&](int fd) { writer(path, fd); }, wait_commits, delay_us);
+    const std::string& out = kc.reported;
+    const int status = kc.status;
     INFO("cycle " << cycle << ", delay " << delay_us << " us, writer said: " << out);
     REQUIRE(out.find('E') == std::string::npos);
     REQUIRE(WIFSIGNALED(status));
@@ -222,6 +207,172 @@ TEST_CASE("a writer killed 1000 times loses no committed transaction and leaves 
   print("crash safety (slow)", s);
   CHECK(s.cycles == 1000);
   CHECK(s.reported > 0);
+}
+
+// --- Swapping the map: old or new, whole ---------------------------------------------------
+
+const host::RunInfo kSwapRun{"synthetic", 1, "crash test"};
+
+// Version v of the adapted room grids over the synthetic map of version 0 (v = 0: as taught).
+storage::MapRecord adapted_map(storage::MapRecord m, int v) {
+  if (v == 0) return m;
+  for (RoomRecord& r : m.rooms)
+    r.grid.cells = magellan::test::controller_cells(90000 + 1000 * static_cast<std::uint64_t>(v) +
+                                                    static_cast<unsigned char>(r.name[0]));
+  return m;
+}
+
+// The replacing writer: versions from, from + 1, ... by the code path of `teach --replace`.
+[[noreturn]] void replace_writer(const std::string& path, int fd, int from) {
+  try {
+    for (int v = from;; ++v) {
+      const auto ctl = magellan::test::controller_with(magellan::test::synthetic_map(v),
+                                                       magellan::test::synthetic_links(v));
+      host::TeachingWriter writer(path, true, kSwapRun);
+      writer.finish(*ctl);
+      report_line(fd, std::to_string(v) + "\n");
+    }
+  } catch (const std::exception& e) {
+    report_line(fd, std::string("E ") + e.what() + "\n");
+    _exit(3);
+  }
+}
+
+// The adapting writer: loads the stored map as `localize` does, takes room grids of version
+// from, from + 1, ... as what adaptation made of them, and writes them back.
+[[noreturn]] void adapt_writer(const std::string& path, int fd, int from) {
+  try {
+    for (int v = from;; ++v) {
+      const auto loaded = magellan::test::new_controller();
+      std::int64_t generation = 0;
+      if (!host::load_taught_map(path, {}, *loaded, &generation)) throw std::runtime_error("no map");
+      const storage::MapRecord m = adapted_map(storage::to_record(loaded->map()), v);
+      const auto adapted = magellan::test::controller_with(m, storage::links_of(loaded->map()));
+      host::save_room_grids(path, kSwapRun, *adapted, generation);
+      report_line(fd, std::to_string(v) + "\n");
+    }
+  } catch (const std::exception& e) {
+    report_line(fd, std::string("E ") + e.what() + "\n");
+    _exit(3);
+  }
+}
+
+// What the file holds, row for row, after checking that db check passes it and that it loads.
+std::string loaded_fingerprint(const std::string& path) {
+  const CheckReport report = check_database(path);
+  for (const std::string& f : report.faults) UNSCOPED_INFO(f);
+  REQUIRE(report.ok());
+  const auto ctl = magellan::test::new_controller();
+  REQUIRE(host::load_taught_map(path, {}, *ctl));
+  Database db(path, OpenMode::kReadOnly);
+  return magellan::test::fingerprint(MapStore(db).read_all(), NetworkStore(db).read_links());
+}
+
+struct SwapStats {
+  int cycles = 0;
+  int old_map = 0;     // the kill cut the write in progress off: the map before it, whole
+  int new_map = 0;     // the write in progress had committed: the map after it, whole
+  int reported = 0;    // writes the writers reported committed, over all cycles
+};
+
+// Kills writer(path, fd, next version) `cycles` times; after each kill the file must hold the
+// last version reported (or, before any, the one there before) or the one after it.
+SwapStats run_swap_cycles(int cycles, std::uint64_t seed, int max_delay_us,
+                          const std::function<void(const std::string&, int, int)>& writer,
+                          const std::function<std::string(int)>& expected) {
+  magellan::test::TempDir dir;
+  const std::string path = dir.file("swap.db");
+  host::save_taught_map(path, false, kSwapRun,
+                        *magellan::test::controller_with(magellan::test::synthetic_map(0),
+                                                         magellan::test::synthetic_links(0)));
+  std::map<int, std::string> want;
+  auto fingerprint_of = [&](int v) -> const std::string& {
+    if (!want.count(v)) want[v] = expected(v);
+    return want[v];
+  };
+  hal::Rng rng(seed);
+  SwapStats s;
+  int in_file = 0;
+  for (; s.cycles < cycles; ++s.cycles) {
+    const auto wait = static_cast<std::size_t>(rng.below(2));
+    const auto delay_us = static_cast<long>(rng.below(static_cast<std::uint64_t>(max_delay_us)));
+    const magellan::test::KillCycle kc =
+        magellan::test::kill_cycle([&](int fd) { writer(path, fd, in_file + 1); }, wait, delay_us);
+    INFO("cycle " << s.cycles << ", delay " << delay_us << " us, writer said: " << kc.reported);
+    REQUIRE(kc.reported.find('E') == std::string::npos);
+    REQUIRE(kc.killed());
+    int last = in_file;
+    for (std::size_t pos = 0; pos < kc.reported.size(); pos = kc.reported.find('\n', pos) + 1) {
+      REQUIRE(std::stoi(kc.reported.substr(pos)) == last + 1);  // versions in order, none lost
+      ++last;
+      ++s.reported;
+    }
+    const std::string now = loaded_fingerprint(path);
+    if (now == fingerprint_of(last)) {
+      ++s.old_map;
+      in_file = last;
+    } else {
+      REQUIRE(now == fingerprint_of(last + 1));  // anything else is a map in part
+      ++s.new_map;
+      in_file = last + 1;
+    }
+  }
+  return s;
+}
+
+SwapStats replace_cycles(int cycles, std::uint64_t seed) {
+  return run_swap_cycles(cycles, seed, 40000, replace_writer, [](int v) {
+    return magellan::test::stored_fingerprint(*magellan::test::controller_with(
+        magellan::test::synthetic_map(v), magellan::test::synthetic_links(v)));
+  });
+}
+
+SwapStats adapt_cycles(int cycles, std::uint64_t seed) {
+  return run_swap_cycles(cycles, seed, 60000, adapt_writer, [](int v) {
+    // The taught map as stored, with the room grids of version v.
+    const auto taught = magellan::test::controller_with(magellan::test::synthetic_map(0),
+                                                        magellan::test::synthetic_links(0));
+    return magellan::test::fingerprint(adapted_map(storage::to_record(taught->map()), v),
+                                       storage::links_of(taught->map()));
+  });
+}
+
+void print(const char* name, const SwapStats& s) {
+  std::cout << name << ": " << s.cycles << " kills, " << s.old_map << " left the old map, " << s.new_map
+            << " the new one, every one whole, passing db check and loading; " << s.reported
+            << " writes reported committed\n";
+}
+
+TEST_CASE("teach --replace killed 200 times leaves the old map or the new one, whole", "[integration]") {
+  const SwapStats s = replace_cycles(200, 1515);
+  print("replace", s);
+  CHECK(s.cycles == 200);
+  CHECK(s.old_map > 0);
+  CHECK(s.reported > 0);
+}
+
+TEST_CASE("teach --replace killed 1000 times leaves the old map or the new one, whole", "[slow]") {
+  const SwapStats s = replace_cycles(1000, 15151515);
+  print("replace (slow)", s);
+  CHECK(s.cycles == 1000);
+  CHECK(s.new_map > 0);
+}
+
+TEST_CASE("an adapted map's write-back killed 200 times leaves the old grids or the new, whole",
+          "[integration]") {
+  const SwapStats s = adapt_cycles(200, 4242);
+  print("adapt write-back", s);
+  CHECK(s.cycles == 200);
+  CHECK(s.old_map > 0);
+  CHECK(s.reported > 0);
+}
+
+TEST_CASE("an adapted map's write-back killed 1000 times leaves the old grids or the new, whole",
+          "[slow]") {
+  const SwapStats s = adapt_cycles(1000, 42424242);
+  print("adapt write-back (slow)", s);
+  CHECK(s.cycles == 1000);
+  CHECK(s.new_map > 0);
 }
 
 }  // namespace
