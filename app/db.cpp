@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "host/report.hpp"
 #include "storage/checker.hpp"
@@ -19,6 +20,7 @@ struct CheckArgs {
 };
 
 void run_check(const CheckArgs& a) {
+  check_files({{"--db", a.db}}, {{"--json", a.json}});
   const storage::CheckReport report = storage::check_database(a.db);
   std::cout << "magellan db check: " << a.db << "\n\n";
   host::Table t({"check", "status", "result"});

@@ -4,12 +4,13 @@
 // reports the pose error against the simulated truth (host/sim/localization_run.hpp).
 #include <cmath>
 #include <cstdint>
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "host/report.hpp"
 #include "host/sim/localization_run.hpp"
@@ -92,8 +93,7 @@ void print(const LocalizeArgs& a, const hal::sim::World& world, const Localizati
 }
 
 void write_errors_csv(const std::string& path, const LocalizationRun& cl, const LocalizationRun& dr) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  std::ostringstream f;
   f << "mode,distance_m,trans_err_m,trans_err_in,heading_err_deg,room,translation_scale\n";  // heading: estimate - truth
   auto rows = [&](const char* mode, const LocalizationRun& r) {
     double next = 0.0;
@@ -107,12 +107,12 @@ void write_errors_csv(const std::string& path, const LocalizationRun& cl, const 
   };
   rows("cl", cl);
   rows("dead_reckoning", dr);
+  host::write_text(path, f.str());
   std::cout << "wrote " << path << '\n';
 }
 
 void write_registrations_csv(const std::string& path, const LocalizationRun& cl) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  std::ostringstream f;
   f << "distance_m,status,recovery,score,margin,agreement,occupied_fraction,deficit_x,deficit_y,"
        "turned_lead,correction_in,error_before_in\n";
   for (const host::sim::RegistrationRow& r : cl.registrations)
@@ -120,6 +120,7 @@ void write_registrations_csv(const std::string& path, const LocalizationRun& cl)
       << r.margin << ',' << r.agreement << ',' << r.occupied_fraction << ',' << r.deficit_x << ','
       << r.deficit_y << ',' << r.turned_lead << ',' << r.correction_m * kInchesPerMetre << ','
       << r.error_m * kInchesPerMetre << '\n';
+  host::write_text(path, f.str());
   std::cout << "wrote " << path << '\n';
 }
 
@@ -158,6 +159,9 @@ void write_json(const LocalizeArgs& a, const hal::sim::World& world, const Local
 }
 
 void run_localize(const LocalizeArgs& a) {
+  check_files({{"--world", world_file(a.world)}, {"--db", a.db}},
+              {{"--json", a.json}, {"--csv", a.csv}, {"--registrations", a.registrations}});
+  if (a.adapt == "on") check_adaptable_map(a.db);  // fail now, not after the whole drive
   const hal::sim::World world = hal::sim::load_world(a.world);
   if (!a.layout.empty() && !world.find_layout(a.layout))
     throw std::runtime_error(world.source + ": no layout '" + a.layout + "'");
@@ -185,14 +189,15 @@ void add_localize_command(CLI::App& app) {
       "with dead reckoning alone -- and report the pose error against the simulated truth.");
   cmd->add_option("--world", args->world, "World file, or a built-in world: ncarai, stanford")->capture_default_str();
   cmd->add_option("--distance", args->distance_m, "Distance to drive, metres")
-      ->capture_default_str()->check(CLI::Range(1.0, 1e6));
+      ->capture_default_str()->check(finite_in(1.0, 1e6));
   cmd->add_option("--layout", args->layout, "Furniture layout applied after teaching (e.g. rearranged)");
   cmd->add_option("--adapt", args->adapt, "Map adaptation: fuse accepted short-term grids into the room grid")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--learn-scale", args->learn_scale,
                   "Learn the encoders' translation scale from the corrections")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--seed", args->seed, "Seed of the simulator and of the route")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the simulator and of the route")
+      ->capture_default_str()->check(seed_number());
   cmd->add_option("--db", args->db,
                   "Load the taught map from this database when it exists (else teach in memory); "
                   "with --adapt on the adapted room grids are written back to it")

@@ -7,8 +7,12 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "controller/core/options.hpp"
 #include "host/report.hpp"
+#include "storage/checker.hpp"
+#include "storage/controller_map.hpp"
 #include "storage/database.hpp"
 #include "storage/map_files.hpp"
 #include "storage/map_store.hpp"
@@ -75,7 +79,10 @@ void print_grid(const std::string& title, const storage::GridRecord& g) {
 void run_export(const ExportArgs& a) {
   if (a.room.empty() == a.place.empty())
     throw std::runtime_error("map export: give exactly one of --room and --place");
+  check_files({{"--db", a.db}}, {{"--out", a.out}, {"--out (its image)", storage::export_image_path(a.out)}});
   storage::Database db(a.db, storage::OpenMode::kReadOnly);
+  storage::ReadTransaction read(db);
+  storage::require_sound_map(db);
   storage::MapStore maps(db);
   storage::GridRecord grid;
   std::string what;
@@ -95,15 +102,22 @@ void run_export(const ExportArgs& a) {
 }
 
 void run_import(const ImportArgs& a) {
+  check_files({{"--in", a.in}, {"--in (its image)", storage::map_image_path(a.in)}}, {{"--db", a.db, true}});
   storage::GridRecord grid = storage::import_map_files(a.in);
+  // A grid the controller would refuse at load must not take the place of a usable one.
+  const controller::grid::EvidenceGridOptions controller_grids = controller::core::ControllerOptions{}.grid;
+  if (const std::string p = storage::controller_grid_problem(grid, controller_grids, true); !p.empty())
+    throw std::runtime_error(a.in + ": cannot be a room grid: " + p + "; " + a.db + " was left as it was");
   storage::Database db(a.db, storage::OpenMode::kReadWrite);
   storage::MapStore maps(db);
+  storage::Batch batch(db);
   const auto existing = maps.read_room(a.room);
   if (existing && !a.replace)
     throw std::runtime_error(a.db + ": room '" + a.room +
                              "' already exists; use --replace to overwrite its grid");
   storage::RoomRecord room{a.room, a.frame.empty() && existing ? existing->frame : a.frame, grid};
   maps.write_room(room);
+  batch.commit();
   print_grid("magellan map import: " + a.in + " -> room '" + a.room + "' in " + a.db, grid);
 }
 
@@ -111,6 +125,9 @@ void run_import(const ImportArgs& a) {
 void run_compare(const CompareArgs& a) {
   storage::Database da(a.db, storage::OpenMode::kReadOnly);
   storage::Database db(a.with, storage::OpenMode::kReadOnly);
+  storage::ReadTransaction read_a(da), read_b(db);
+  storage::require_sound_map(da);
+  storage::require_sound_map(db);
   storage::MapStore ma(da), mb(db);
   std::vector<std::string> rooms;
   if (!a.room.empty()) {

@@ -1,11 +1,12 @@
 // `magellan recognize`: teaches the world (or loads its map from --db), then runs recognition
 // trials from random poses near random places and scores them against the simulated truth.
-#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "hal/io/robot_config_file.hpp"
 #include "host/report.hpp"
@@ -119,8 +120,7 @@ void write_json(const RecognizeArgs& a, const hal::sim::World& world, const Figu
 }
 
 void write_csv(const std::string& path, const std::vector<Trial>& trials) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  std::ostringstream f;
   f << "trial,place,true_x_m,true_y_m,true_theta_deg,answer,status,x_m,y_m,theta_deg,"
        "trans_err_in,rot_err_deg,correct,score,margin,match_ms,evaluations\n";
   for (std::size_t i = 0; i < trials.size(); ++i) {
@@ -132,11 +132,12 @@ void write_csv(const std::string& path, const std::vector<Trial>& trials) {
       << t.trans_err_m * kInchesPerMetre << ',' << t.rot_err_deg << ',' << t.correct << ','
       << t.score << ',' << t.margin << ',' << t.match_ms << ',' << t.evaluations << '\n';
   }
-  if (!f) throw std::runtime_error("error writing " + path);
+  host::write_text(path, f.str());
   std::cout << "wrote " << path << '\n';
 }
 
 void run_recognize(const RecognizeArgs& a) {
+  check_files({{"--world", world_file(a.world)}, {"--db", a.db}}, {{"--json", a.json}, {"--csv", a.csv}});
   // Build: the world, the simulator, a controller sized for the world, the host loop.
   const hal::sim::World world = hal::sim::load_world(a.world);
   const hal::RobotConfig robot = hal::io::default_robot_config();
@@ -180,9 +181,10 @@ void add_recognize_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"paper", "fast"}));
   cmd->add_option("--people", args->people, "People walking through during teaching and trials")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
-  cmd->add_option("--seed", args->seed, "Seed of the simulator and of the trial poses")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the simulator and of the trial poses")
+      ->capture_default_str()->check(seed_number());
   cmd->add_option("--offset", args->offset_m, "Largest distance of a trial pose from the place centre, m")
-      ->capture_default_str()->check(CLI::Range(0.0, 3.0));
+      ->capture_default_str()->check(finite_in(0.0, 3.0));
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
   cmd->add_option("--csv", args->csv,
                   "Also write one row per trial (truth, answer, errors, score, margin, time) as CSV");

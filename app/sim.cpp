@@ -1,10 +1,12 @@
 // `magellan sim`: drives the world's scripted tour with go-to-pose on odometry alone and
 // reports how far dead reckoning drifted from the simulated truth (host/sim/tour_run.hpp).
+#include <cmath>
 #include <cstdint>
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "hal/io/robot_config_file.hpp"
 #include "host/report.hpp"
@@ -28,7 +30,9 @@ struct SimArgs {
 
 void print(const SimArgs& a, const hal::sim::World& world, const host::sim::TourRun& r) {
   const hal::sim::SimStats& st = r.stats;
-  std::cout << "magellan sim: world " << world.name << ", " << fixed(a.seconds, 0)
+  // What was run: whole control periods, so --seconds 0.1 reads 0.1 s, not 0 s.
+  const double s = r.simulated_s;
+  std::cout << "magellan sim: world " << world.name << ", " << fixed(s, s == std::floor(s) ? 0 : 1)
             << " s simulated, seed " << a.seed << ", people " << (a.no_people ? "off" : "on")
             << "\n\n";
   host::Table t({"figure", "value", "paper units"});
@@ -50,6 +54,7 @@ void write_json(const SimArgs& a, const hal::sim::World& world, const host::sim:
   auto count = [](std::uint64_t n) { return static_cast<std::int64_t>(n); };
   toml::table j{{"world", world.name},
                 {"seconds", a.seconds},
+                {"simulated_s", r.simulated_s},
                 {"seed", static_cast<std::int64_t>(a.seed)},
                 {"distance_m", r.stats.distance_m},
                 {"odometry_error_m", r.odometry_error_m},
@@ -66,6 +71,7 @@ void write_json(const SimArgs& a, const hal::sim::World& world, const host::sim:
 }
 
 void run_sim(const SimArgs& a) {
+  check_files({{"--world", world_file(a.world)}, {"--robot", a.robot}}, {{"--json", a.json}});
   const hal::sim::World world = hal::sim::load_world(a.world);
   const hal::RobotConfig robot = a.robot.empty() ? hal::io::default_robot_config() : hal::io::load_robot_config(a.robot);
   host::sim::TourRun r;
@@ -90,8 +96,8 @@ void add_sim_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--robot", args->robot, "Robot configuration file (default: built-in Nomad 200)");
   cmd->add_option("--seconds", args->seconds, "Simulated time to drive, seconds")
-      ->capture_default_str()->check(CLI::Range(0.1, 1e7));
-  cmd->add_option("--seed", args->seed, "Seed of the simulator's noise")->capture_default_str();
+      ->capture_default_str()->check(finite_in(0.1, 1e7));
+  cmd->add_option("--seed", args->seed, "Seed of the simulator's noise")->capture_default_str()->check(seed_number());
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
   cmd->add_flag("--no-people", args->no_people, "Leave the world's people out");
   cmd->callback([args] { run_sim(*args); });

@@ -1,10 +1,12 @@
 // `magellan teach`: builds every room grid from the world's mapping viewpoints and a place grid
-// at every place (paper 3.1), then stores the map, its room transforms and its links, each
-// grid as it is taught (host::TeachingWriter).
+// at every place (paper 3.1), then stores the map, its room transforms and its links
+// (host::TeachingWriter: a first map grid by grid as it is taught, a replacing one in one
+// transaction at the end).
 #include <iostream>
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "hal/io/robot_config_file.hpp"
 #include "host/map_database.hpp"
@@ -59,7 +61,8 @@ void print(const TeachArgs& a, const hal::sim::World& world, const controller::m
 
 void run_teach(const TeachArgs& a) {
   // Build.
-  if (!a.replace && host::has_taught_map(a.db))
+  check_files({{"--world", world_file(a.world)}}, {{"--db", a.db, true}});
+  if (!a.replace && host::stored_map(a.db) == host::StoredMap::kWhole)
     throw std::runtime_error(a.db + ": already holds a taught map; pass --replace to overwrite it");
   const hal::sim::World world = hal::sim::load_world(a.world);
   const hal::RobotConfig robot = hal::io::default_robot_config();
@@ -104,7 +107,7 @@ void add_teach_command(CLI::App& app) {
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));
   cmd->add_option("--layout", args->layout,
                   "Furniture layout to teach the world in (e.g. rearranged; default: as built)");
-  cmd->add_option("--seed", args->seed, "Seed of the simulator")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Seed of the simulator")->capture_default_str()->check(seed_number());
   cmd->callback([args] { run_teach(*args); });
 }
 
