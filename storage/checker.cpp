@@ -6,8 +6,8 @@
 #include <functional>
 #include <memory>
 
-#include "storage/database.hpp"
 #include "storage/checker_detail.hpp"
+#include "storage/database.hpp"
 #include "storage/database_file.hpp"
 #include "storage/migrations.hpp"
 
@@ -67,7 +67,13 @@ CheckReport check_database(const std::string& path, const CheckOptions& options)
   c.item("schema", true,
          std::to_string(db->opened_version()) + " (this program: " +
              std::to_string(latest_schema_version()) + ")");
-  check_contents(c, db->sql());
+  // One snapshot for every check, as a loader sees the file.
+  try {
+    ReadTransaction read(*db);
+    check_contents(c, db->sql());
+  } catch (const std::exception& e) {
+    report.faults.push_back(e.what());
+  }
   return report;
 }
 

@@ -1,6 +1,7 @@
 // `magellan db check`: everything that can be wrong with a database file, found without
 // writing to it (DESIGN.md section 11). File-level faults (missing, empty, not SQLite,
-// truncated, newer schema) end the check early; otherwise every check below runs.
+// truncated, newer schema) end the check early; otherwise every check below runs. Loading a
+// map runs the same map checks (check_map), so what db check calls damaged is never used.
 #pragma once
 
 #include <string>
@@ -33,9 +34,9 @@ CheckReport check_database(const std::string& path, const CheckOptions& options 
 
 class Database;
 
-// The map checks of check_database (references, grid checksums, row checksums, poses and
-// transforms, unfinished teaching) on an open database, in the caller's transaction. Faults
-// read exactly as check_database reports them.
+// The map checks of check_database (SQLite's integrity_check, references, grid checksums,
+// row checksums, poses and transforms, unfinished teaching) on an open database, in the
+// caller's transaction. Faults read exactly as check_database reports them.
 CheckReport check_map(Database& db, const CheckOptions& options = {});
 
 // Throws StorageError with the first fault check_map finds, so a map db check calls damaged

@@ -1,9 +1,10 @@
 #include "storage/map_files.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "hal/io/input_file.hpp"
@@ -34,11 +35,15 @@ std::string image_beside(const std::string& yaml_path, const hal::io::MapYaml& y
 }
 
 void write_whole(const std::string& path, const std::string& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw StorageError(path, "cannot open for writing");
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw StorageError(path, "write failed");
+  // stdio keeps errno, so the message can say why (a full disk shows at the close).
+  errno = 0;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) throw StorageError(path, std::string("cannot open for writing: ") + std::strerror(errno));
+  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
+  const int write_errno = errno;
+  const bool closed = std::fclose(f) == 0;
+  if (!wrote || !closed)
+    throw StorageError(path, std::string("write failed: ") + std::strerror(wrote ? errno : write_errno));
 }
 
 }  // namespace
