@@ -90,18 +90,21 @@ class PgmCursor {
   std::size_t pos_;
 };
 
+// An image or other binary file given as the YAML: say so instead of echoing its bytes.
+void refuse_binary(std::string_view text, const std::string& source) {
+  const std::size_t b = first_binary_byte(text);
+  if (b == std::string_view::npos) return;
+  char byte[8];
+  std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[b]));
+  throw ConfigError(source, line_at(text, b),
+                    std::string("is not a text file (byte ") + byte +
+                        "); a map YAML is a few 'key: value' lines (the image is the .pgm file it names)");
+}
+
 }  // namespace
 
 MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
-  // An image or other binary file given as the YAML: say so instead of echoing its bytes.
-  if (const std::size_t b = first_binary_byte(text); b != std::string_view::npos) {
-    char byte[8];
-    std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(text[b]));
-    throw ConfigError(source, line_at(text, b),
-                      std::string("is not a text file (byte ") + byte +
-                          "); a map YAML is a few 'key: value' lines (the image is the .pgm "
-                          "file it names)");
-  }
+  refuse_binary(text, source);
   MapYaml y;
   bool seen_image = false, seen_resolution = false, seen_origin = false;
   std::vector<std::string> seen;
