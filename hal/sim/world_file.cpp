@@ -139,8 +139,16 @@ class Parser {
       if (e.file() != path) throw;
       r_.fail(t->get("yaml"), "floor plan '" + path + "': " + e.message());
     }
-    for (const Segment& s : fp.segments)
-      w_.walls.push_back({placement.apply(s.a), placement.apply(s.b)});
+    for (const Segment& s : fp.segments) {
+      const Segment wall{placement.apply(s.a), placement.apply(s.b)};
+      // The YAML's origin and resolution place these walls; the world's bound holds for them.
+      for (const Vec2 q : {wall.a, wall.b})
+        if (!std::isfinite(q.x) || !std::isfinite(q.y) || std::abs(q.x) > kMaxCoordinate_m ||
+            std::abs(q.y) > kMaxCoordinate_m)
+          r_.fail(t->get("yaml"), "floor plan '" + path + "' puts a wall at " + at(q) + ", beyond +-" +
+                                      num(kMaxCoordinate_m) + " m; check its origin and resolution");
+      w_.walls.push_back(wall);
+    }
   }
 
   void wall(const toml::table& t) {

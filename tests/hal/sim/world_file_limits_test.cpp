@@ -6,10 +6,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include "hal/io/config_error.hpp"
 #include "hal/sim/world.hpp"
+#include "tests/support/temp_dir.hpp"
 
 namespace magellan::hal::sim {
 namespace {
@@ -150,6 +152,23 @@ TEST_CASE("headings beyond a turn and integers beyond 2^53 are refused, not wrap
 TEST_CASE("a tour whose consecutive points coincide is refused", "[unit]") {
   expect_error(edit("tour = [[1.5, 2.0], [3.5, 2.0]]", "tour = [[1.5, 2.0], [1.5, 2.0]]"), "tour = ",
                "repeats tour point 1");
+}
+
+TEST_CASE("a floor plan placed beyond the world's bound is refused at its line", "[unit]") {
+  test::TempDir dir;
+  std::string pgm = "P5 2 2 255\n";
+  pgm += std::string(4, '\0');
+  std::ofstream(dir.file("far.pgm"), std::ios::binary) << pgm;
+  std::ofstream(dir.file("far.yaml")) << "image: far.pgm\nresolution: 0.5\norigin: [1e308, 0.0, 0.0]\n";
+  const std::string text = edit("[[wall]]", "[floor_plan]\nyaml = \"far.yaml\"\n\n[[wall]]");
+  std::ofstream(dir.file("w.toml")) << text;
+  try {
+    load_world(dir.file("w.toml"));
+    FAIL("a floor plan at 1e308 m loaded");
+  } catch (const ConfigError& e) {
+    CHECK(e.line() == line_of(text, "yaml = "));
+    CHECK_THAT(e.what(), Catch::Contains("1e+308") && Catch::Contains("origin"));
+  }
 }
 
 TEST_CASE("world file messages give numbers short and exact enough to act on", "[unit]") {
