@@ -88,13 +88,16 @@ TEST_CASE("a first magellan teach killed leaves no map that passes for one", "[i
     run_and_kill({"teach", "--world", w, "--db", db, "--people", "off"}, delay_us, dir);
     const ProgramRun check = run_magellan({"db", "check", "--db", db});
     INFO("kill " << k << " after " << delay_us << " us: " << check.all());
+    // A sound file holds the whole map (the teach finished) or none at all (killed between
+    // creating the schema and starting the map); anything else db check must call unfinished.
+    const bool finished = check.exit_code == 0 && loads_as(w, db);
     if (check.exit_code == 0)
-      CHECK(loads_as(w, db));  // it finished before the kill
+      CHECK((finished || check.out.find(" 0 rooms, 0 places") != std::string::npos));
     else if (std::filesystem::exists(db) && std::filesystem::file_size(db) > 0)
       CHECK_THAT(check.out, Catch::Contains("unfinished") || Catch::Contains("no magellan schema"));
+    if (finished) continue;  // a whole map is kept: a teach without --replace would refuse
     // Teaching again, without --replace, makes a whole map.
     const ProgramRun again = run_magellan({"teach", "--world", w, "--db", db, "--people", "off"});
-    if (check.exit_code == 0) continue;  // a finished map is kept: that teach refuses
     INFO(again.all());
     CHECK(again.exit_code == 0);
     CHECK(run_magellan({"db", "check", "--db", db}).exit_code == 0);
