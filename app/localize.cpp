@@ -4,9 +4,9 @@
 // reports the pose error against the simulated truth (host/sim/localization_run.hpp).
 #include <cmath>
 #include <cstdint>
-#include <sstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 

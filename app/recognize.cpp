@@ -1,8 +1,8 @@
 // `magellan recognize`: teaches the world (or loads its map from --db), then runs recognition
 // trials from random poses near random places and scores them against the simulated truth.
-#include <sstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
