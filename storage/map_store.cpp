@@ -135,6 +135,21 @@ void MapStore::write_place(const PlaceRecord& place) {
   atomic.release();
 }
 
+bool MapStore::remove_place(const std::string& name) {
+  Atomic atomic(db_);
+  const bool removed = db_.guarded("cannot remove " + quoted("place", name), [&] {
+    const std::int64_t grid = select_id(db_, "SELECT grid_id FROM places WHERE name = ?", name);
+    if (grid == 0) return false;
+    SQLite::Statement q(db_.sql(), "DELETE FROM places WHERE name = ?");
+    q.bind(1, name);
+    q.exec();
+    delete_grid(db_, grid);  // after the place: places.grid_id references it
+    return true;
+  });
+  atomic.release();
+  return removed;
+}
+
 std::optional<PlaceRecord> MapStore::read_place(const std::string& name) {
   PlaceRecord p;
   std::int64_t grid = 0;

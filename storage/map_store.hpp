@@ -40,6 +40,11 @@ class MapStore {
   // Place names in name order, of one room or (room empty) of all rooms.
   std::vector<std::string> place_names(const std::string& room = "");
 
+  // Removes the place with its grid and every link from or to it with their history (the
+  // schema cascades); recognition results keep their rows with the place NULL. False when
+  // there was no such place.
+  bool remove_place(const std::string& name);
+
   // Adds or replaces the transform from -> to. Both rooms must exist.
   void write_transform(const RoomTransform& transform);
   // The stored transform from -> to, or the inverse of a stored to -> from.

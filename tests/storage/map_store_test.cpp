@@ -134,5 +134,31 @@ TEST_CASE("replace_all swaps the whole map and drops the old network with it", "
   CHECK(maps.read_all() == next);
 }
 
+TEST_CASE("removing a place takes its grid, its links and their history with it", "[unit]") {
+  test::TempDir dir;
+  Database db(dir.file("remove.db"), OpenMode::kReadWrite);
+  MapStore maps(db);
+  NetworkStore net(db);
+  maps.replace_all(sample_map());
+  net.upsert_link({"desk", "door", 0.8, 1, 0});
+  net.upsert_link({"door", "desk", 0.7, 0, 0});
+  net.upsert_link({"door", "sink", 0.6, 0, 0});
+  net.apply_outcome(0, 10, "desk", "door", LinkOutcome::kSuccess, 0.9);
+  net.apply_outcome(0, 20, "door", "sink", LinkOutcome::kFailure, 0.4);
+
+  CHECK(maps.remove_place("desk"));
+  CHECK_FALSE(maps.read_place("desk"));
+  CHECK(maps.place_names() == std::vector<std::string>{"door", "sink"});
+  const std::vector<LinkRecord> left = net.read_links();
+  REQUIRE(left.size() == 1);
+  CHECK(left[0].from == "door");
+  CHECK(left[0].to == "sink");
+  CHECK(count(db, "SELECT count(*) FROM link_events") == 1);
+  CHECK(count(db, "SELECT count(*) FROM grids") == 4);  // two rooms, two places
+  CHECK(count(db, "SELECT count(*) FROM grid_owners WHERE owner = 'no owner'") == 0);
+  CHECK_FALSE(maps.remove_place("desk"));
+  CHECK(maps.read_room("lab"));  // the room stays
+}
+
 }  // namespace
 }  // namespace magellan::storage
