@@ -55,6 +55,11 @@ int Localizer::live_grids() const {
   return n;
 }
 
+Localizer::SlotView Localizer::slot(int i) const {
+  const Slot& s = slots_[static_cast<std::size_t>(i)];
+  return {s.state != SlotState::kFree, s.state == SlotState::kRegistering, s.origin, s.start_distance};
+}
+
 void Localizer::threshold(grid::EvidenceGrid& g) const {
   if (options_.min_occupied_evidence == 0 && options_.min_free_evidence == 0) return;  // no-op
   const int prior = g.prior();

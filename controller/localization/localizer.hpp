@@ -118,6 +118,16 @@ class Localizer {
 
   bool registering() const { return job_slot_ >= 0; }
   int live_grids() const;
+  // One short-term grid as a console shows it maturing: whether it is live, being registered,
+  // where it is centred (room frame) and the odometry distance at which it started.
+  struct SlotView {
+    bool live = false;
+    bool registering = false;
+    hal::Pose2 origin;
+    double start_distance_m = 0.0;
+  };
+  int slot_count() const { return static_cast<int>(slots_.size()); }
+  SlotView slot(int i) const;
   const RegistrationResult& last() const { return registration_.result(); }
   const LocalizerStats& stats() const { return stats_; }
   const LocalizerOptions& options() const { return options_; }

@@ -130,3 +130,24 @@ TEST_CASE("a room change drops the short-term grids and moves the pose into the 
   CHECK(std::hypot(now.x - expected.x, now.y - expected.y) < 0.05);  // plus one period of travel
   CHECK(rig.ctl.localizer().stats().dropped > 0);
 }
+
+TEST_CASE("the slot view shows each short-term grid live from where it started", "[integration]") {
+  Rig rig(34, ControllerOptions{});
+  rig.teach_start();
+  const controller::localization::Localizer& loc = rig.ctl.localizer();
+  REQUIRE(loc.slot_count() == rig.ctl.options().short_term_grids);
+  for (int i = 0; i < loc.slot_count(); ++i) CHECK_FALSE(loc.slot(i).live);  // the sweep reset them
+  rig.ctl.submit(go_to(rig.in_library({5.2, 8.6, 0}).translation(), 1));
+  for (int t = 0; t < 60; ++t) rig.step();
+  int live = 0;
+  for (int i = 0; i < loc.slot_count(); ++i) {
+    const auto s = loc.slot(i);
+    if (!s.live) continue;
+    ++live;
+    // A grid starts on the pose of its first fused frame, where odometry had come that far.
+    CHECK(s.start_distance_m <= rig.ctl.snapshot().odometry.distance_m);
+    CHECK(std::isfinite(s.origin.x));
+  }
+  CHECK(live == rig.ctl.snapshot().short_term_grids_live);
+  CHECK(live > 0);
+}
