@@ -199,12 +199,16 @@ void Simulator::sense() {
   const Vec2 turret = hal::unit(truth_.turret_rad);
 
   native_.sonar_fresh = 0;
+  sonar_specular_ = 0;
   if (sensors_.sonar) {
     for (int i = 0; i < sonar_->count(); ++i) {
       const SonarReading r = sonar_->read(sc, c, turret, i, sensor_rng_);
       native_.sonar_in10[static_cast<std::size_t>(i)] = nomad::metres_to_in10(r.range_m);
       native_.sonar_fresh |= static_cast<std::uint16_t>(1u << i);
-      if (r.specular) ++stats_.specular_readings;
+      if (r.specular) {
+        ++stats_.specular_readings;
+        sonar_specular_ |= static_cast<std::uint16_t>(1u << i);
+      }
     }
     stats_.sonar_readings += static_cast<std::uint64_t>(sonar_->count());
   }

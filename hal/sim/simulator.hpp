@@ -98,6 +98,9 @@ class Simulator final : public hal::RobotBackend {
   // Where the people are now; empty while they are switched off.
   const std::vector<PersonState>& people() const { return people_state_; }
   const SimStats& stats() const { return stats_; }
+  // Bit i set when sonar i's latest reading came over a specular path (SonarReading), for a
+  // console drawing the cones; the controller never sees it.
+  std::uint16_t sonar_specular() const { return sonar_specular_; }
   // Encoder (odometry) pose the robot reports, for error reports.
   Pose2 encoder_pose() const;
 
@@ -133,6 +136,7 @@ class Simulator final : public hal::RobotBackend {
   std::uint64_t now_us_ = 0;
   std::uint32_t sequence_ = 0;
   std::uint32_t bumpers_ = 0;
+  std::uint16_t sonar_specular_ = 0;
   bool people_enabled_ = true;
   SensorSwitches sensors_;
   std::vector<PersonWalker> walks_;

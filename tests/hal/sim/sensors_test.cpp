@@ -42,6 +42,7 @@ TEST_CASE("sonar facing a wall reads the true range with the configured noise", 
   CHECK(sim.read().sonar_fresh == 0xFFFF);
   CHECK(sim.stats().sonar_readings == 16u * (n + 1));
   CHECK(sim.stats().specular_readings == 0);
+  CHECK(sim.sonar_specular() == 0);
 }
 
 TEST_CASE("sonar at a grazing angle beyond the specular threshold reads long or nothing", "[unit]") {
@@ -71,9 +72,11 @@ TEST_CASE("sonar at a grazing angle beyond the specular threshold reads long or 
   CHECK(reading > along_axis + 1.0);
   CHECK(reading < r.sonar.max_range_m - 0.5);
   CHECK(sim2.stats().specular_readings >= 1);
+  CHECK((sim2.sonar_specular() & 1u) != 0);  // the reading of sonar 0 is marked as such
   // Head on, the same sonar reads the perpendicular distance.
   sim2.place_robot({0, 0, 0}, hal::deg_to_rad(90));
   CHECK(sim2.read().sonar_range_m[0] == Approx(q(1.0 - r.sonar.mount_radius_m)).margin(0.002));
+  CHECK((sim2.sonar_specular() & 1u) == 0);
 }
 
 TEST_CASE("sonar ping: the cone's nearest return, reflections followed up to max bounces", "[unit]") {
