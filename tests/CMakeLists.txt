@@ -39,3 +39,11 @@ magellan_test_area(controller magellan_controller)
 magellan_test_area(storage magellan_storage)
 magellan_test_area(host magellan_host_sim)
 magellan_test_area(architecture)
+
+# The console's tests run the program (under a display: xvfb-run in CI) and read what it wrote.
+if(MAGELLAN_CONSOLE)
+  magellan_test_area(console PkgConfig::STB)
+  target_compile_definitions(test_console PRIVATE
+    MAGELLAN_CONSOLE_PROGRAM="$<TARGET_FILE:magellan-console>")
+  add_dependencies(test_console magellan-console)
+endif()

@@ -1,0 +1,174 @@
+#include "console/script.hpp"
+
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "console/session.hpp"
+
+namespace magellan::console {
+
+namespace {
+
+using Args = std::vector<std::string>;
+
+struct Parser {
+  const std::string& source;
+  int line;
+
+  [[noreturn]] void fail(const std::string& why) const {
+    throw ScriptError(source + ":" + std::to_string(line) + ": " + why);
+  }
+  double number(const std::string& s, const char* what) const {
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc{} || end != s.data() + s.size()) fail(std::string(what) + " '" + s + "' is not a number");
+    return v;
+  }
+  void count(const Args& a, std::size_t lo, std::size_t hi, const char* usage) const {
+    if (a.size() - 1 < lo || a.size() - 1 > hi) fail(std::string("usage: ") + usage);
+  }
+  bool choice(const std::string& s, const char* yes, const char* no) const {
+    if (s == yes) return true;
+    if (s != no) fail("expected '" + std::string(yes) + "' or '" + no + "', not '" + s + "'");
+    return false;
+  }
+  hal::Pose2 pose(const Args& a, std::size_t at) const {
+    return {number(a[at], "x"), number(a[at + 1], "y"),
+            a.size() > at + 2 ? hal::deg_to_rad(number(a[at + 2], "heading")) : 0.0};
+  }
+};
+
+using Build = script::Action (*)(const Parser&, const Args&);
+
+// One entry per verb: how its line is read.
+const std::map<std::string, Build>& verbs() {
+  using namespace script;
+  static const std::map<std::string, Build> table = {
+      {"open", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "open WINDOW|all");
+         if (a[1] == "all") return Show{std::nullopt, true};
+         const auto w = window_named(a[1]);
+         if (!w) p.fail("no window '" + a[1] + "' (world, room-grid, places, match, network, teach, simulation, events, all)");
+         return Show{w, true};
+       }},
+      {"close", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "close WINDOW|all");
+         if (a[1] == "all") return Show{std::nullopt, false};
+         const auto w = window_named(a[1]);
+         if (!w) p.fail("no window '" + a[1] + "'");
+         return Show{w, false};
+       }},
+      {"rate", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "rate paused|1x|10x|max");
+         const auto r = rate_named(a[1]);
+         if (!r) p.fail("no rate '" + a[1] + "' (paused, 1x, 10x, max)");
+         return SetRate{*r};
+       }},
+      {"wait", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "wait TICKS");
+         const double n = p.number(a[1], "ticks");
+         if (n < 0 || n != static_cast<double>(static_cast<std::uint64_t>(n))) p.fail("ticks must be a whole number");
+         return Wait{static_cast<std::uint64_t>(n)};
+       }},
+      {"drive", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 2, 3, "drive X Y [HEADING_DEG]");
+         return Drive{p.pose(a, 1), a.size() == 4};
+       }},
+      {"teach", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 2, 2, "teach PLACE ROOM");
+         return Teach{a[1], a[2]};
+       }},
+      {"viewpoint", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "viewpoint ROOM");
+         return Viewpoint{a[1]};
+       }},
+      {"link", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 2, 4, "link FROM TO [CONFIDENCE] [both]");
+         Link l{a[1], a[2], 0.5, false};
+         for (std::size_t i = 3; i < a.size(); ++i) {
+           if (a[i] == "both")
+             l.both_ways = true;
+           else
+             l.confidence = p.number(a[i], "confidence");
+         }
+         return l;
+       }},
+      {"delete", [](const Parser& p, const Args& a) -> Action {
+         if (a.size() == 3 && a[1] == "place") return DeletePlace{a[2]};
+         if (a.size() == 4 && a[1] == "link") return DeleteLink{a[2], a[3]};
+         p.fail("usage: delete place NAME | delete link FROM TO");
+       }},
+      {"recognize", [](const Parser& p, const Args& a) -> Action {
+         if (a.size() > 2 || (a.size() == 2 && a[1] != "apply")) p.fail("usage: recognize [apply]");
+         return Recognize{a.size() == 2};
+       }},
+      {"kidnap", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 3, 3, "kidnap X Y HEADING_DEG");
+         return Kidnap{p.pose(a, 1)};
+       }},
+      {"door", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 2, 2, "door NAME open|closed");
+         return Door{a[1], p.choice(a[2], "closed", "open")};
+       }},
+      {"layout", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "layout NAME|built");
+         return Layout{a[1] == "built" ? "" : a[1]};
+       }},
+      {"people", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "people on|off");
+         return People{p.choice(a[1], "on", "off")};
+       }},
+      {"select", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 1, 1, "select PLACE");
+         return Select{a[1]};
+       }},
+      {"quit", [](const Parser& p, const Args& a) -> Action {
+         p.count(a, 0, 0, "quit");
+         return Quit{};
+       }},
+  };
+  return table;
+}
+
+// Lines that wait for ticks to pass: they would wait for ever while the session is paused.
+bool waits(const script::Action& a) {
+  return std::holds_alternative<script::Wait>(a) || std::holds_alternative<script::Drive>(a) ||
+         std::holds_alternative<script::Teach>(a) || std::holds_alternative<script::Viewpoint>(a) ||
+         std::holds_alternative<script::Link>(a) || std::holds_alternative<script::Recognize>(a);
+}
+
+}  // namespace
+
+Script parse_script(const std::string& text, const std::string& source) {
+  Script s{source, {}};
+  std::istringstream in(text);
+  std::string raw;
+  bool paused = false;
+  for (int n = 1; std::getline(in, raw); ++n) {
+    const std::string code = raw.substr(0, raw.find('#'));
+    std::istringstream words(code);
+    Args a;
+    for (std::string w; words >> w;) a.push_back(w);
+    if (a.empty()) continue;
+    const Parser p{source, n};
+    const auto verb = verbs().find(a[0]);
+    if (verb == verbs().end()) p.fail("unknown action '" + a[0] + "'");
+    script::Action action = verb->second(p, a);
+    if (const auto* r = std::get_if<script::SetRate>(&action)) paused = r->rate == Rate::kPaused;
+    if (paused && waits(action)) p.fail("'" + a[0] + "' waits for the robot, which is paused: set a rate first");
+    s.lines.push_back({n, raw, std::move(action)});
+  }
+  return s;
+}
+
+Script load_script(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ScriptError(path + ": cannot read the script");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_script(text.str(), path);
+}
+
+}  // namespace magellan::console
