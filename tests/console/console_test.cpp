@@ -76,6 +76,8 @@ struct Image {
 constexpr double kRoomGrid[4] = {0.40, 0.15, 0.64, 0.45};
 constexpr double kMatch[4] = {0.40, 0.70, 0.64, 0.85};
 constexpr double kNetwork[4] = {0.04, 0.62, 0.32, 0.92};
+// Inspecting a database, the Network window takes the left half; the places lie in its middle.
+constexpr double kInspectedNetwork[4] = {0.04, 0.35, 0.41, 0.70};
 
 const char* kTeachScript = R"(# two places in the NCARAI library, linked both ways
 open all
@@ -134,7 +136,8 @@ TEST_CASE("a scripted session teaches two places, links them, and screenshots th
   INFO(i.output);
   REQUIRE(i.status == 0);
   const Image view(inspected);
-  const auto [colours, spread] = view.variety(kNetwork[0], kNetwork[1], kNetwork[2], kNetwork[3]);
+  const auto [colours, spread] =
+      view.variety(kInspectedNetwork[0], kInspectedNetwork[1], kInspectedNetwork[2], kInspectedNetwork[3]);
   CHECK(colours >= 10);
   CHECK(spread > 10.0);
 }
