@@ -139,6 +139,8 @@ void Canvas::scale_bar() const {
     if (step * scale_ <= 120.0) m = step;
   const float px = static_cast<float>(m * scale_);
   const ImVec2 a{origin_.x + 10, origin_.y + size_.y - 12};
+  // On a dark plate: the bar often lies over a light grid.
+  list_->AddRectFilled({a.x - 6, a.y - 12}, {a.x + px + 50, a.y + 6}, IM_COL32(0, 0, 0, 150), 3.0f);
   list_->AddLine(a, {a.x + px, a.y}, IM_COL32(230, 230, 230, 255), 2.0f);
   list_->AddLine({a.x, a.y - 4}, {a.x, a.y + 1}, IM_COL32(230, 230, 230, 255), 2.0f);
   list_->AddLine({a.x + px, a.y - 4}, {a.x + px, a.y + 1}, IM_COL32(230, 230, 230, 255), 2.0f);

@@ -41,102 +41,103 @@ struct Parser {
 };
 
 using Build = script::Action (*)(const Parser&, const Args&);
+using namespace script;
 
-// One entry per verb: how its line is read.
+// One function per verb: how its line is read.
+Action show(const Parser& p, const Args& a, bool open) {
+  p.count(a, 1, 1, open ? "open WINDOW|all" : "close WINDOW|all");
+  if (a[1] == "all") return Show{std::nullopt, open};
+  const auto w = window_named(a[1]);
+  if (!w) p.fail("no window '" + a[1] + "' (world, room-grid, places, match, network, teach, simulation, events, all)");
+  return Show{w, open};
+}
+Action read_open(const Parser& p, const Args& a) { return show(p, a, true); }
+Action read_close(const Parser& p, const Args& a) { return show(p, a, false); }
+Action read_rate(const Parser& p, const Args& a) {
+  p.count(a, 1, 1, "rate paused|1x|10x|max");
+  const auto r = rate_named(a[1]);
+  if (!r) p.fail("no rate '" + a[1] + "' (paused, 1x, 10x, max)");
+  return SetRate{*r};
+}
+Action read_wait(const Parser& p, const Args& a) {
+  p.count(a, 1, 1, "wait TICKS");
+  const double n = p.number(a[1], "ticks");
+  if (n < 0 || n != static_cast<double>(static_cast<std::uint64_t>(n))) p.fail("ticks must be a whole number");
+  return Wait{static_cast<std::uint64_t>(n)};
+}
+Action read_drive(const Parser& p, const Args& a) {
+  p.count(a, 2, 3, "drive X Y [HEADING_DEG]");
+  return Drive{p.pose(a, 1), a.size() == 4};
+}
+Action read_teach(const Parser& p, const Args& a) {
+  p.count(a, 2, 2, "teach PLACE ROOM");
+  return Teach{a[1], a[2]};
+}
+Action read_viewpoint(const Parser& p, const Args& a) {
+  p.count(a, 1, 1, "viewpoint ROOM");
+  return Viewpoint{a[1]};
+}
+Action read_link(const Parser& p, const Args& a) {
+  p.count(a, 2, 4, "link FROM TO [CONFIDENCE] [both]");
+  Link l{a[1], a[2], 0.5, false};
+  for (std::size_t i = 3; i < a.size(); ++i) {
+    if (a[i] == "both")
+      l.both_ways = true;
+    else
+      l.confidence = p.number(a[i], "confidence");
+  }
+  return l;
+}
+Action read_remove(const Parser& p, const Args& a) {
+  if (a.size() == 3 && a[1] == "place") return DeletePlace{a[2]};
+  if (a.size() == 4 && a[1] == "link") return DeleteLink{a[2], a[3]};
+  p.fail("usage: delete place NAME | delete link FROM TO");
+}
+Action read_recognize(const Parser& p, const Args& a) {
+  if (a.size() > 2 || (a.size() == 2 && a[1] != "apply")) p.fail("usage: recognize [apply]");
+  return Recognize{a.size() == 2};
+}
+Action read_kidnap(const Parser& p, const Args& a) {
+  p.count(a, 3, 3, "kidnap X Y HEADING_DEG");
+  return Kidnap{p.pose(a, 1)};
+}
+Action read_door(const Parser& p, const Args& a) {
+  p.count(a, 2, 2, "door NAME open|closed");
+  return Door{a[1], p.choice(a[2], "closed", "open")};
+}
+Action read_layout(const Parser& p, const Args& a) {
+  p.count(a, 1, 1, "layout NAME|built");
+  return Layout{a[1] == "built" ? "" : a[1]};
+}
+Action read_people(const Parser& p, const Args& a) {
+  p.count(a, 1, 1, "people on|off");
+  return People{p.choice(a[1], "on", "off")};
+}
+Action read_select(const Parser& p, const Args& a) {
+  p.count(a, 1, 1, "select PLACE");
+  return Select{a[1]};
+}
+Action read_quit(const Parser& p, const Args& a) {
+  p.count(a, 0, 0, "quit");
+  return Quit{};
+}
+
 const std::map<std::string, Build>& verbs() {
-  using namespace script;
   static const std::map<std::string, Build> table = {
-      {"open", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "open WINDOW|all");
-         if (a[1] == "all") return Show{std::nullopt, true};
-         const auto w = window_named(a[1]);
-         if (!w) p.fail("no window '" + a[1] + "' (world, room-grid, places, match, network, teach, simulation, events, all)");
-         return Show{w, true};
-       }},
-      {"close", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "close WINDOW|all");
-         if (a[1] == "all") return Show{std::nullopt, false};
-         const auto w = window_named(a[1]);
-         if (!w) p.fail("no window '" + a[1] + "'");
-         return Show{w, false};
-       }},
-      {"rate", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "rate paused|1x|10x|max");
-         const auto r = rate_named(a[1]);
-         if (!r) p.fail("no rate '" + a[1] + "' (paused, 1x, 10x, max)");
-         return SetRate{*r};
-       }},
-      {"wait", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "wait TICKS");
-         const double n = p.number(a[1], "ticks");
-         if (n < 0 || n != static_cast<double>(static_cast<std::uint64_t>(n))) p.fail("ticks must be a whole number");
-         return Wait{static_cast<std::uint64_t>(n)};
-       }},
-      {"drive", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 2, 3, "drive X Y [HEADING_DEG]");
-         return Drive{p.pose(a, 1), a.size() == 4};
-       }},
-      {"teach", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 2, 2, "teach PLACE ROOM");
-         return Teach{a[1], a[2]};
-       }},
-      {"viewpoint", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "viewpoint ROOM");
-         return Viewpoint{a[1]};
-       }},
-      {"link", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 2, 4, "link FROM TO [CONFIDENCE] [both]");
-         Link l{a[1], a[2], 0.5, false};
-         for (std::size_t i = 3; i < a.size(); ++i) {
-           if (a[i] == "both")
-             l.both_ways = true;
-           else
-             l.confidence = p.number(a[i], "confidence");
-         }
-         return l;
-       }},
-      {"delete", [](const Parser& p, const Args& a) -> Action {
-         if (a.size() == 3 && a[1] == "place") return DeletePlace{a[2]};
-         if (a.size() == 4 && a[1] == "link") return DeleteLink{a[2], a[3]};
-         p.fail("usage: delete place NAME | delete link FROM TO");
-       }},
-      {"recognize", [](const Parser& p, const Args& a) -> Action {
-         if (a.size() > 2 || (a.size() == 2 && a[1] != "apply")) p.fail("usage: recognize [apply]");
-         return Recognize{a.size() == 2};
-       }},
-      {"kidnap", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 3, 3, "kidnap X Y HEADING_DEG");
-         return Kidnap{p.pose(a, 1)};
-       }},
-      {"door", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 2, 2, "door NAME open|closed");
-         return Door{a[1], p.choice(a[2], "closed", "open")};
-       }},
-      {"layout", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "layout NAME|built");
-         return Layout{a[1] == "built" ? "" : a[1]};
-       }},
-      {"people", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "people on|off");
-         return People{p.choice(a[1], "on", "off")};
-       }},
-      {"select", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 1, 1, "select PLACE");
-         return Select{a[1]};
-       }},
-      {"quit", [](const Parser& p, const Args& a) -> Action {
-         p.count(a, 0, 0, "quit");
-         return Quit{};
-       }},
+      {"open", read_open},     {"close", read_close},         {"rate", read_rate},     {"wait", read_wait},
+      {"drive", read_drive},   {"teach", read_teach},         {"viewpoint", read_viewpoint},
+      {"link", read_link},     {"delete", read_remove},       {"recognize", read_recognize},
+      {"kidnap", read_kidnap}, {"door", read_door},           {"layout", read_layout},
+      {"people", read_people}, {"select", read_select},       {"quit", read_quit},
   };
   return table;
 }
 
 // Lines that wait for ticks to pass: they would wait for ever while the session is paused.
-bool waits(const script::Action& a) {
-  return std::holds_alternative<script::Wait>(a) || std::holds_alternative<script::Drive>(a) ||
-         std::holds_alternative<script::Teach>(a) || std::holds_alternative<script::Viewpoint>(a) ||
-         std::holds_alternative<script::Link>(a) || std::holds_alternative<script::Recognize>(a);
+bool waits(const Action& a) {
+  return std::holds_alternative<Wait>(a) || std::holds_alternative<Drive>(a) || std::holds_alternative<Teach>(a) ||
+         std::holds_alternative<Viewpoint>(a) || std::holds_alternative<Link>(a) ||
+         std::holds_alternative<Recognize>(a);
 }
 
 }  // namespace

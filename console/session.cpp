@@ -116,7 +116,7 @@ bool Session::busy() const {
 
 std::string Session::active_room() const {
   const auto r = ctl_->snapshot().active_room;
-  return r.valid() ? std::string(ctl_->map().room(r).name.view()) : "";
+  return r.valid() ? std::string(ctl_->map().room(r).name.view()) : told_room_;
 }
 
 std::string Session::room_of_robot() const {

@@ -94,6 +94,7 @@ class Session final : public Operator {
   // Before a sweep into `room`: the pose must be in that room's frame.
   bool ready_for(const std::string& room, bool tell_pose);
   bool refuse_when(bool cond, const std::string& why);
+  // The active room, or before the tick that handles it, the room of the last SetPose sent.
   std::string active_room() const;
   void measure_rates(double tick_s);
 
@@ -109,6 +110,7 @@ class Session final : public Operator {
   CommandBook book_;
   Status status_;
   Pacer pacer_;
+  std::string told_room_;  // the room of the last SetPose this session submitted
   bool step_requested_ = false;
   bool recognizing_ = false;   // the tick in progress began with a recognition job running
   double job_seconds_ = 0.0;   // wall time of the recognition job's ticks so far

@@ -24,6 +24,7 @@ std::uint32_t Session::submit(const cc::Command& c) {
     note(cc::Severity::kError, std::string(to_string(c.type())) + " not sent: the controller's inbox is full");
     return 0;
   }
+  if (const auto* p = c.get<cc::SetPose>(); p && !p->room.empty()) told_room_ = p->room.view();
   return issued.id;
 }
 

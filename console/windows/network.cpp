@@ -39,6 +39,37 @@ double pixel_distance(const Canvas& c, const DrawnLink& l, ImVec2 m) {
   return std::hypot(m.x - (a.x + t * dx), m.y - (a.y + t * dy));
 }
 
+// Each link as an arrow from place to place, shifted to the right of travel so that the two
+// directions of a pair lie side by side, and stopping short of the place markers.
+std::vector<DrawnLink> lay_out(const cm::WorldMap& map, const std::vector<hal::Vec2>& at) {
+  std::vector<DrawnLink> drawn;
+  for (const auto id : cm::links(map)) {
+    const cm::Link& l = map.link(id);
+    const hal::Vec2 a = at[l.from.slot()], b = at[l.to.slot()], d = b - a;
+    const double len = d.norm();
+    if (len < 1e-6) continue;
+    const hal::Vec2 side{d.y / len * kSideOffset_m, -d.x / len * kSideOffset_m};
+    const hal::Vec2 u = d * (1.0 / len);
+    const double r = std::min(0.25, 0.3 * len);
+    drawn.push_back({id, a + side + u * r, b + side - u * r});
+  }
+  return drawn;
+}
+
+void draw_links(const Canvas& canvas, const cm::WorldMap& map, const std::vector<DrawnLink>& drawn,
+                const DrawnLink* hover) {
+  for (const DrawnLink& l : drawn) {
+    const double c = map.link(l.id).confidence;
+    if (&l == hover) canvas.line(l.a, l.b, kSelected, 6.0f);
+    canvas.arrow(l.a, l.b, confidence_colour(c), 1.5f + 2.5f * static_cast<float>(c), 10.0f);
+    // The label on the right of travel, clear of the arrow going the other way.
+    const hal::Vec2 d = l.b - l.a;
+    const float n = static_cast<float>(d.norm());
+    const ImVec2 off{static_cast<float>(d.y) / n * 16.0f - 12.0f, static_cast<float>(d.x) / n * 16.0f - 7.0f};
+    canvas.text((l.a + l.b) * 0.5, confidence_colour(c), format("%.2f", c).c_str(), off);
+  }
+}
+
 void legend() {
   ImGui::TextUnformatted("confidence");
   ImGui::SameLine();
@@ -103,18 +134,7 @@ void NetworkWindow::draw(bool* open, const View& v, Shared& shared) {
   if (v.sim)  // the building, faintly, for orientation
     for (const hal::Segment& s : v.sim->world().walls) canvas.line(s.a, s.b, IM_COL32(120, 120, 130, 110), 1.0f);
 
-  std::vector<DrawnLink> drawn;
-  for (const auto id : cm::links(map)) {
-    const cm::Link& l = map.link(id);
-    hal::Vec2 a = at[l.from.slot()], b = at[l.to.slot()];
-    const hal::Vec2 d = b - a;
-    const double len = d.norm();
-    if (len < 1e-6) continue;
-    const hal::Vec2 side{d.y / len * kSideOffset_m, -d.x / len * kSideOffset_m};  // to the right of travel
-    const hal::Vec2 u = d * (1.0 / len);
-    const double r = std::min(0.25, 0.3 * len);  // stop short of the place markers
-    drawn.push_back({id, a + side + u * r, b + side - u * r});
-  }
+  const std::vector<DrawnLink> drawn = lay_out(map, at);
   const ImVec2 mouse = ImGui::GetIO().MousePos;
   const DrawnLink* hover = nullptr;
   double best = 6.0;  // px
@@ -124,16 +144,7 @@ void NetworkWindow::draw(bool* open, const View& v, Shared& shared) {
         best = dpx;
         hover = &l;
       }
-  for (const DrawnLink& l : drawn) {
-    const double c = map.link(l.id).confidence;
-    if (&l == hover) canvas.line(l.a, l.b, kSelected, 6.0f);
-    canvas.arrow(l.a, l.b, confidence_colour(c), 1.5f + 2.5f * static_cast<float>(c), 10.0f);
-    // The label on the right of travel, clear of the arrow going the other way.
-    const hal::Vec2 d = l.b - l.a;
-    const float n = static_cast<float>(d.norm());
-    const ImVec2 off{static_cast<float>(d.y) / n * 16.0f - 12.0f, static_cast<float>(d.x) / n * 16.0f - 7.0f};
-    canvas.text((l.a + l.b) * 0.5, confidence_colour(c), format("%.2f", c).c_str(), off);
-  }
+  draw_links(canvas, map, drawn, hover);
   std::string hovered_place;
   for (const auto p : cm::places(map)) {
     const std::string name(map.place(p).name.view());

@@ -37,6 +37,34 @@ controller::map::RoomId choose_room(const View& v, std::string& chosen) {
   return active;
 }
 
+// Under the grid: each short-term grid's way to maturity, the registrations so far and the
+// last one.
+void localization_status(const View& v) {
+  const auto& loc = v.controller.localizer();
+  const auto& snap = v.snapshot();
+  for (int i = 0; i < loc.slot_count(); ++i) {
+    const auto s = loc.slot(i);
+    if (i) ImGui::SameLine();
+    const double done = s.live ? (snap.odometry.distance_m - s.start_distance_m) / loc.options().maturity_m : 0.0;
+    const std::string label = !s.live ? "unused" : s.registering ? "registering" : format("%.0f %%", 100.0 * std::min(done, 1.0));
+    ImGui::ProgressBar(static_cast<float>(std::min(done, 1.0)), {110, 0}, label.c_str());
+  }
+  ImGui::SameLine();
+  ImGui::TextUnformatted("short-term grids");
+  ImGui::Text("registrations accepted %llu, rejected %llu; translation scale %.4f",
+              static_cast<unsigned long long>(snap.registrations_accepted),
+              static_cast<unsigned long long>(snap.registrations_rejected), snap.translation_scale);
+  if (const auto& c = v.journal.registration()) {
+    const double moved = (c->after.translation() - c->before.translation()).norm();
+    ImGui::TextWrapped("last registration (tick %llu): %s, score %d, margin %d; correction %.1f in, %.2f deg",
+                       static_cast<unsigned long long>(c->tick), to_string(c->registration.status),
+                       c->registration.score, c->registration.margin, moved / 0.0254,
+                       hal::rad_to_deg(hal::wrap_angle(c->after.theta - c->before.theta)));
+  } else {
+    ImGui::TextDisabled("no registration yet: drive the robot %.1f m in a mapped room", loc.options().maturity_m);
+  }
+}
+
 }  // namespace
 
 void RoomGridWindow::draw(bool* open, const View& v) {
@@ -72,7 +100,7 @@ void RoomGridWindow::draw(bool* open, const View& v) {
   Bounds fit;
   fit.add({-0.5 * r.grid.width() * res, -0.5 * r.grid.height() * res});
   fit.add({0.5 * r.grid.width() * res, 0.5 * r.grid.height() * res});
-  const float text_lines = active ? 3.4f : 0.5f;
+  const float text_lines = active ? 4.4f : 0.5f;
   canvas.begin("room", fit, text_lines * ImGui::GetTextLineHeightWithSpacing());
   room.draw(canvas, {}, res);
   const auto& loc = v.controller.localizer();
@@ -97,29 +125,7 @@ void RoomGridWindow::draw(bool* open, const View& v) {
   canvas.scale_bar();
   canvas.end();
 
-  if (active) {
-    for (int i = 0; i < loc.slot_count(); ++i) {
-      const auto s = loc.slot(i);
-      if (i) ImGui::SameLine();
-      const double done = s.live ? (snap.odometry.distance_m - s.start_distance_m) / loc.options().maturity_m : 0.0;
-      const std::string label = !s.live ? "unused" : s.registering ? "registering" : format("%.0f %%", 100.0 * std::min(done, 1.0));
-      ImGui::ProgressBar(static_cast<float>(std::min(done, 1.0)), {110, 0}, label.c_str());
-    }
-    ImGui::SameLine();
-    ImGui::TextUnformatted("short-term grids");
-    ImGui::Text("registrations accepted %llu, rejected %llu; translation scale %.4f",
-                static_cast<unsigned long long>(snap.registrations_accepted),
-                static_cast<unsigned long long>(snap.registrations_rejected), snap.translation_scale);
-    if (const auto& c = v.journal.registration()) {
-      const double moved = (c->after.translation() - c->before.translation()).norm();
-      ImGui::Text("last registration (tick %llu): %s, score %d, margin %d; correction %.1f in, %.2f deg",
-                  static_cast<unsigned long long>(c->tick), to_string(c->registration.status), c->registration.score,
-                  c->registration.margin, moved / 0.0254,
-                  hal::rad_to_deg(hal::wrap_angle(c->after.theta - c->before.theta)));
-    } else {
-      ImGui::TextDisabled("no registration yet: drive the robot %.1f m in a mapped room", loc.options().maturity_m);
-    }
-  }
+  if (active) localization_status(v);
   ImGui::End();
 }
 

@@ -66,15 +66,15 @@ void draw_sensors(const Canvas& c, const hal::sim::Simulator& sim, const hal::Ro
 }
 
 void draw_world(const Canvas& c, const hal::sim::World& w, const hal::sim::Simulator& sim) {
-  for (const hal::sim::Room& r : w.rooms) {
-    c.polygon(r.outline, IM_COL32(80, 110, 160, 160), true, 1.0f);
-    Bounds b;
-    for (const hal::Vec2& p : r.outline) b.add(p);
-    c.text({b.lo.x, b.hi.y}, IM_COL32(140, 170, 220, 255), r.name.c_str(), {4, 2});
-  }
+  for (const hal::sim::Room& r : w.rooms) c.polygon(r.outline, IM_COL32(80, 110, 160, 160), true, 1.0f);
   for (const hal::sim::Furniture& f : sim.world().furniture) {
     const auto k = f.corners();
     c.fill(k, kFurniture);
+  }
+  for (const hal::sim::Room& r : w.rooms) {  // over the furniture
+    Bounds b;
+    for (const hal::Vec2& p : r.outline) b.add(p);
+    c.text({b.lo.x, b.hi.y}, IM_COL32(140, 170, 220, 255), r.name.c_str(), {4, 2});
   }
   for (const hal::Segment& s : w.walls) c.line(s.a, s.b, kWall, 2.0f);
   for (const hal::sim::Door& d : sim.world().doors)
