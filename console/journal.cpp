@@ -97,9 +97,8 @@ void Journal::note(cc::Severity s, std::uint64_t tick, double time_s, std::strin
   add({tick, time_s, s, "console", std::move(text)});
 }
 
-void Journal::record(const cc::Event& e, const cc::Controller& ctl, double job_seconds,
+void Journal::record(const cc::Event& e, const cc::Controller& ctl, std::uint64_t tick, double job_seconds,
                      std::optional<hal::Pose2> truth_in_answer_room) {
-  const std::uint64_t tick = ctl.snapshot().ticks;
   add({tick, static_cast<double>(e.timestamp_us) * 1e-6, e.severity, to_string(e.type()),
        describe(e, ctl.map())});
   if (const auto* r = e.get<cc::Recognized>()) {

@@ -48,8 +48,9 @@ class Journal {
   static constexpr std::size_t kMaxEntries = 2000;  // oldest dropped beyond this
 
   // One event, after the tick that emitted it (the controller still holds the state it
-  // describes). job_seconds: the wall time the recognition job has taken so far.
-  void record(const controller::core::Event& e, const controller::core::Controller& ctl,
+  // describes); tick counts the session's ticks. job_seconds: the wall time the recognition
+  // job has taken so far.
+  void record(const controller::core::Event& e, const controller::core::Controller& ctl, std::uint64_t tick,
               double job_seconds, std::optional<hal::Pose2> truth_in_answer_room);
   // The map was reloaded: its ids may name other places now.
   void forget_map_results() { recognition_.reset(); }

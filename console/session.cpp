@@ -90,7 +90,8 @@ void Session::load_map() {
 }
 
 void Session::reload() {
-  const cc::Snapshot snap = ctl_->snapshot();
+  // The pose the old controller believed (or, not having ticked yet, was handed).
+  const hal::Pose2 pose = ctl_->snapshot().ticks == 0 && carried_pose_ ? *carried_pose_ : ctl_->snapshot().odometry.pose;
   const std::string room = active_room();
   book_.drop_pending("the controller was reloaded", false);
   journal_.forget_map_results();
@@ -100,7 +101,8 @@ void Session::reload() {
   if (sim_) {
     loop_ = std::make_unique<host::RunLoop>(*sim_, *ctl_);
     // The new controller starts where the old one believed the robot was.
-    if (!room.empty()) submit(command::set_pose(snap.odometry.pose, room));
+    if (!room.empty()) submit(command::set_pose(pose, room));
+    carried_pose_ = pose;
   }
   ++status_.generation;
 }
@@ -126,8 +128,7 @@ std::string Session::room_of_robot() const {
 }
 
 void Session::note(cc::Severity s, const std::string& text) {
-  const cc::Snapshot& snap = ctl_ ? ctl_->snapshot() : cc::Snapshot{};
-  journal_.note(s, snap.ticks, static_cast<double>(snap.timestamp_us) * 1e-6, text);
+  journal_.note(s, status_.ticks, sim_ ? static_cast<double>(sim_->now_us()) * 1e-6 : 0.0, text);
 }
 
 int Session::frame(double elapsed_s, const std::function<bool()>& before_tick) {
@@ -164,6 +165,7 @@ void Session::tick() {
   if (recognizing_) job_seconds_ += t;
   if (ctl_->snapshot().activity != cc::Activity::kRecognizing) job_seconds_ = 0.0;
   book_.after_tick();
+  ++status_.ticks;
   ++rate_window_.ticks;
   rate_window_.tick_max_s = std::max(rate_window_.tick_max_s, t);
 }
@@ -181,7 +183,7 @@ void Session::on_event(const cc::Event& e) {
   }
   // The tick that emitted the event was one of the job's (its time is known by now).
   const double job_s = job_seconds_ + (recognizing_ ? loop_->last_tick_seconds() : 0.0);
-  journal_.record(e, *ctl_, job_s, truth);
+  journal_.record(e, *ctl_, status_.ticks + 1, job_s, truth);  // the tick in progress
   book_.answer(e);
 }
 

@@ -55,7 +55,7 @@ class Session final : public Operator {
   std::string outcome(std::uint32_t id) const { return book_.outcome(id); }
   // True while the robot sweeps, recognizes or drives.
   bool busy() const;
-  std::uint64_t ticks() const { return ctl_->snapshot().ticks; }
+  std::uint64_t ticks() const { return status_.ticks; }
   const hal::sim::World* world() const { return sim_ ? &sim_->world() : nullptr; }
   // The world room the robot truly stands in (empty outside every room or without a world).
   std::string room_of_robot() const;
@@ -111,6 +111,8 @@ class Session final : public Operator {
   Status status_;
   Pacer pacer_;
   std::string told_room_;  // the room of the last SetPose this session submitted
+  // The pose a reload handed to the new controller, for a second reload before its first tick.
+  std::optional<hal::Pose2> carried_pose_;
   bool step_requested_ = false;
   bool recognizing_ = false;   // the tick in progress began with a recognition job running
   double job_seconds_ = 0.0;   // wall time of the recognition job's ticks so far

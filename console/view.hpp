@@ -19,6 +19,7 @@ struct Status {
   std::string world;     // the world's name; empty when inspecting a database
   std::string db_path;
   Rate rate = Rate::kPaused;
+  std::uint64_t ticks = 0;        // ticks this session ran, across reloads of the controller
   double ticks_per_second = 0.0;  // measured over the last second of wall time
   double frame_ms = 0.0;          // the last frame, ticks and drawing
   double tick_ms_max = 0.0;       // the slowest tick of the last second

@@ -81,16 +81,15 @@ void Desk::menu_bar(const View& v, Operator& op) {
     if (ImGui::MenuItem("As fast as possible", "3", r == Rate::kMax)) op.set_rate(Rate::kMax);
     ImGui::EndMenu();
   }
-  const controller::core::Snapshot& s = v.snapshot();
   const std::string where = v.inspecting() ? "inspecting " + v.status.db_path + " (read only)"
                                            : v.status.world + "  |  " + v.status.db_path;
   ImGui::TextDisabled("|");
   ImGui::TextUnformatted(where.c_str());
   if (!v.inspecting()) {
     ImGui::TextDisabled("|");
-    ImGui::Text("tick %llu  t = %.1f s  |  %s  %.0f ticks/s  |  frame %.1f ms", static_cast<unsigned long long>(s.ticks),
-                static_cast<double>(s.timestamp_us) * 1e-6, to_string(v.status.rate), v.status.ticks_per_second,
-                v.status.frame_ms);
+    ImGui::Text("tick %llu  t = %.1f s  |  %s  %.0f ticks/s  |  frame %.1f ms",
+                static_cast<unsigned long long>(v.status.ticks), static_cast<double>(v.sim->now_us()) * 1e-6,
+                to_string(v.status.rate), v.status.ticks_per_second, v.status.frame_ms);
   }
   ImGui::EndMainMenuBar();
 }

@@ -142,6 +142,32 @@ TEST_CASE("a scripted session teaches two places, links them, and screenshots th
   CHECK(spread > 10.0);
 }
 
+TEST_CASE("deleting a place or a link through the console removes it from the database and the robot goes on",
+          "[gui]") {
+  const test::TempDir dir;
+  const std::string db = dir.file("delete.db"), script = dir.file("delete.txt"), png = dir.file("shot.png");
+  write(script, R"(viewpoint library
+teach a library
+drive 5.2 8.6
+teach b library
+link a b 0.7 both
+delete link b a
+delete place a
+door library_office_door closed
+people off
+kidnap 5.2 5.0 90          # half way up the library, without telling the robot
+recognize apply
+)");
+  const Run r = console(dir, "--world ncarai --db " + db + " --script " + script + " --screenshot " + png +
+                                 " --size 1280x800");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  storage::Database file(db, storage::OpenMode::kReadOnly);
+  CHECK(storage::MapStore(file).place_names() == std::vector<std::string>{"b"});
+  CHECK(storage::NetworkStore(file).read_links().empty());  // a -> b went with a
+  CHECK(Image(png).width == 1280);
+}
+
 TEST_CASE("a script that does not parse or fails names its line, and no screenshot is written", "[gui]") {
   const test::TempDir dir;
   const std::string db = dir.file("bad.db"), png = dir.file("shot.png");
@@ -157,5 +183,9 @@ TEST_CASE("a script that does not parse or fails names its line, and no screensh
   r = console(dir, "--world ncarai --db " + db + " --script " + dir.file("unknown.txt") + " --screenshot " + png);
   CHECK(r.status != 0);
   CHECK_THAT(r.output, Catch::Contains("unknown.txt:2:") && Catch::Contains("unknown place"));
+  write(dir.file("layout.txt"), "layout rearranged\n");  // NCARAI has no layouts
+  r = console(dir, "--world ncarai --db " + db + " --script " + dir.file("layout.txt") + " --screenshot " + png);
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Catch::Contains("layout.txt:1: layout failed"));
   CHECK_FALSE(std::ifstream(png).good());
 }
