@@ -90,7 +90,8 @@ int run(GLFWwindow* window, const Options& opt, Session& session, std::optional<
     else
       glfwGetFramebufferSize(window, &width, &height);
     glViewport(0, 0, width, height);
-    glClearColor(0.09f, 0.10f, 0.12f, 1.0f);
+    const ImVec4 bg = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];  // windows that overlap none show it
+    glClearColor(bg.x, bg.y, bg.z, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (headless && runner.done() && ++frames_after_script >= opt.frames) {
@@ -142,6 +143,7 @@ int main(int argc, char** argv) {
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = headless ? nullptr : "magellan-console.ini";  // a screenshot: the default layout
   ImGui::StyleColorsDark();
+  ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;  // the cleared framebuffer is this colour
   ImGui_ImplGlfw_InitForOpenGL(window, true);
   ImGui_ImplOpenGL3_Init("#version 330 core");
   // The font atlas is drawn texel for texel (glyphs land on whole pixels), so it needs no

@@ -1,4 +1,5 @@
 #include <imgui.h>
+#include <imgui_internal.h>  // FindWindowByName: another window's rectangle
 
 #include "console/format.hpp"
 #include "console/windows/windows.hpp"
@@ -58,6 +59,24 @@ void Desk::place_next(WindowId w) const {
   ImGui::SetNextWindowSize({r[2] * size.x, r[3] * size.y}, ImGuiCond_FirstUseEver);
 }
 
+void Desk::background_next(WindowId w) const {
+  const std::size_t i = static_cast<std::size_t>(w);
+  bool overlaps = !shown_[i];
+  for (std::size_t j = 0; j < kWindowCount && !overlaps; ++j) {
+    if (j == i || !shown_[j] || !open_[j]) continue;
+    const ImVec4 &a = rects_[i], &b = rects_[j];
+    overlaps = a.x < b.z - 1 && b.x < a.z - 1 && a.y < b.w - 1 && b.y < a.w - 1;
+  }
+  ImGui::SetNextWindowBgAlpha(overlaps ? 1.0f : 0.0f);
+}
+
+void Desk::remember_rect(WindowId w) {
+  const std::size_t i = static_cast<std::size_t>(w);
+  const ImGuiWindow* window = ImGui::FindWindowByName(info(w).title);
+  shown_[i] = window && open_[i];
+  if (window) rects_[i] = {window->Pos.x, window->Pos.y, window->Pos.x + window->Size.x, window->Pos.y + window->Size.y};
+}
+
 void Desk::menu_bar(const View& v, Operator& op) {
   if (!ImGui::BeginMainMenuBar()) return;
   if (ImGui::BeginMenu("View")) {
@@ -106,7 +125,10 @@ void Desk::draw(const View& v, Operator& op) {
   }
   const auto is_open = [&](WindowId w) {
     bool* o = &open_[static_cast<std::size_t>(w)];
-    if (*o) place_next(w);
+    if (*o) {
+      place_next(w);
+      background_next(w);
+    }
     return o;
   };
   if (bool* o = is_open(WindowId::kWorld); *o) world_.draw(o, v, op, shared_);
@@ -117,6 +139,7 @@ void Desk::draw(const View& v, Operator& op) {
   if (bool* o = is_open(WindowId::kTeach); *o) teach_.draw(o, v, op);
   if (bool* o = is_open(WindowId::kSimulation); *o) simulation_.draw(o, v, op, shared_);
   if (bool* o = is_open(WindowId::kEvents); *o) events_.draw(o, v);
+  for (const WindowInfo& w : kWindows) remember_rect(w.id);
 }
 
 }  // namespace magellan::console

@@ -42,18 +42,26 @@ void EventsWindow::draw(bool* open, const View& v) {
     ImGui::TableSetupColumn("", ImGuiTableColumnFlags_WidthStretch);
     ImGui::TableHeadersRow();
     using S = controller::core::Severity;
-    for (const LogEntry& e : v.journal.entries()) {
-      if ((e.severity == S::kInfo && !info) || (e.severity == S::kWarning && !warnings) ||
-          (e.severity == S::kError && !errors))
-        continue;
-      ImGui::TableNextRow();
-      ImGui::TableNextColumn();
-      ImGui::Text("%.1f", e.time_s);
-      ImGui::TableNextColumn();
-      ImGui::TextColored(colour(e.severity), "%s", e.what.c_str());
-      ImGui::TableNextColumn();
-      ImGui::TextUnformatted(e.text.c_str());
+    const auto& entries = v.journal.entries();
+    shown.clear();
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+      const S s = entries[i].severity;
+      if ((s == S::kInfo && info) || (s == S::kWarning && warnings) || (s == S::kError && errors)) shown.push_back(i);
     }
+    // Only the rows in view are laid out: the log holds thousands.
+    ImGuiListClipper clipper;
+    clipper.Begin(static_cast<int>(shown.size()));
+    while (clipper.Step())
+      for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+        const LogEntry& e = entries[shown[static_cast<std::size_t>(row)]];
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::Text("%.1f", e.time_s);
+        ImGui::TableNextColumn();
+        ImGui::TextColored(colour(e.severity), "%s", e.what.c_str());
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(e.text.c_str());
+      }
     if (follow && v.journal.total() != seen) ImGui::SetScrollHereY(1.0f);
     seen = v.journal.total();
     ImGui::EndTable();

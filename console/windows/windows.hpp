@@ -80,6 +80,7 @@ struct SimulationWindow {
 struct EventsWindow {
   bool info = true, warnings = true, errors = true, follow = true;
   std::uint64_t seen = 0;  // entries shown so far (to scroll to new ones)
+  std::vector<std::size_t> shown;  // the entries the filters let through, this frame
   void draw(bool* open, const View& v);
 };
 
@@ -98,9 +99,16 @@ class Desk {
  private:
   void menu_bar(const View& v, Operator& op);
   void place_next(WindowId w) const;
+  // A window that overlaps no other draws no background of its own: the framebuffer is
+  // cleared to the same colour, and a software renderer (Mesa's llvmpipe under Xvfb) pays for
+  // every pixel filled, so the default tiled layout costs a fill of the screen less.
+  void background_next(WindowId w) const;
+  void remember_rect(WindowId w);
 
   bool inspecting_;
   std::array<bool, kWindowCount> open_{};
+  std::array<ImVec4, kWindowCount> rects_{};  // each window's last rectangle: x0, y0, x1, y1
+  std::array<bool, kWindowCount> shown_{};    // ... drawn in the last frame
   bool quit_ = false;
   Shared shared_;
   WorldWindow world_;
