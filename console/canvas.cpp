@@ -127,6 +127,13 @@ void Canvas::text(hal::Vec2 at, ImU32 c, const char* s, ImVec2 off) const {
   list_->AddText({p.x + off.x, p.y + off.y}, c, s);
 }
 
+void Canvas::label(hal::Vec2 at, ImU32 c, const char* s, ImVec2 off) const {
+  const ImVec2 p = to_screen(at), size = ImGui::CalcTextSize(s);
+  const ImVec2 a{p.x + off.x, p.y + off.y};
+  list_->AddRectFilled({a.x - 2, a.y - 1}, {a.x + size.x + 2, a.y + size.y + 1}, IM_COL32(0, 0, 0, 170), 2.0f);
+  list_->AddText(a, c, s);
+}
+
 void Canvas::image(ImTextureID tex, const hal::Vec2 (&k)[4], ImVec2 uv0, ImVec2 uv1, ImU32 tint) const {
   list_->AddImageQuad(tex, to_screen(k[0]), to_screen(k[1]), to_screen(k[2]), to_screen(k[3]), uv0, {uv1.x, uv0.y},
                       uv1, {uv0.x, uv1.y}, tint);

@@ -51,6 +51,8 @@ class Canvas {
   // A pose: a disc of radius_m with a line along its heading.
   void pose(const hal::Pose2& p, double radius_m, ImU32 colour, bool filled) const;
   void text(hal::Vec2 at, ImU32 colour, const char* s, ImVec2 offset_px = {4, -6}) const;
+  // Text on a dark plate, readable over lines and grids.
+  void label(hal::Vec2 at, ImU32 colour, const char* s, ImVec2 offset_px = {4, -6}) const;
   // A rectangle of a texture, uv0 to uv1, with its four corners at points of the plane (uv0
   // at corners[0], then (uv1.x, uv0.y), uv1, (uv0.x, uv1.y)): a grid turned and scaled by its
   // frame.

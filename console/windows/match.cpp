@@ -57,8 +57,8 @@ void figures(const RecognitionRecord& r, const controller::map::WorldMap& map) {
   if (r.truth_in_room) {
     const hal::Pose2 e = r.truth_in_room->inverse() * a.pose_in_room;
     ImGui::SameLine();
-    ImGui::Text(" |  against the truth: %.1f in, %.2f deg", std::hypot(e.x, e.y) / 0.0254,
-                hal::rad_to_deg(std::abs(hal::wrap_angle(e.theta))));
+    ImGui::TextWrapped("|  off the truth by %.1f in, %.2f deg", std::hypot(e.x, e.y) / 0.0254,
+                       hal::rad_to_deg(std::abs(hal::wrap_angle(e.theta))));
   }
 }
 
@@ -84,8 +84,10 @@ void ranking(const RecognitionRecord& r, const controller::map::WorldMap& map) {
     ImGui::TableNextColumn();
     if (p.score >= 0)
       ImGui::Text("%d", p.score);
-    else
-      ImGui::TextDisabled("pruned: not among the two best");
+    else {
+      ImGui::TextDisabled("pruned");
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("shown not to be among the two best places, and not scored further");
+    }
   }
   ImGui::EndTable();
 }

@@ -124,7 +124,7 @@ void NetworkWindow::draw(bool* open, const View& v, Shared& shared) {
     at[p.slot()] = frames.to_plane(map.place(p).room, map.place(p).pose_in_room).translation();
     fit.add(at[p.slot()]);
   }
-  if (v.sim)
+  if (fit.empty() && v.sim)  // nothing taught yet: the building
     for (const hal::Segment& s : v.sim->world().walls) {
       fit.add(s.a);
       fit.add(s.b);
@@ -150,7 +150,7 @@ void NetworkWindow::draw(bool* open, const View& v, Shared& shared) {
     const std::string name(map.place(p).name.view());
     const bool selected = name == shared.selected_place;
     canvas.circle(at[p.slot()], 0.15, selected ? kSelected : kPlace, true);
-    canvas.text(at[p.slot()], IM_COL32(230, 230, 230, 255), name.c_str(), {8, -16});
+    canvas.label(at[p.slot()], IM_COL32(235, 235, 235, 255), name.c_str(), {8, -18});
     const ImVec2 s = canvas.to_screen(at[p.slot()]);
     if (canvas.hovered() && std::hypot(mouse.x - s.x, mouse.y - s.y) < 9.0f) hovered_place = name;
   }

@@ -42,15 +42,19 @@ controller::map::RoomId choose_room(const View& v, std::string& chosen) {
 void localization_status(const View& v) {
   const auto& loc = v.controller.localizer();
   const auto& snap = v.snapshot();
+  ImGui::TextUnformatted("short-term");
+  const float gap = ImGui::GetStyle().ItemSpacing.x;
+  ImGui::SameLine();
+  const float width = (ImGui::GetContentRegionAvail().x - (loc.slot_count() - 1) * gap) / loc.slot_count();
   for (int i = 0; i < loc.slot_count(); ++i) {
     const auto s = loc.slot(i);
     if (i) ImGui::SameLine();
     const double done = s.live ? (snap.odometry.distance_m - s.start_distance_m) / loc.options().maturity_m : 0.0;
-    const std::string label = !s.live ? "unused" : s.registering ? "registering" : format("%.0f %%", 100.0 * std::min(done, 1.0));
-    ImGui::ProgressBar(static_cast<float>(std::min(done, 1.0)), {110, 0}, label.c_str());
+    const std::string label = !s.live       ? format("%d: unused", i + 1)
+                              : s.registering ? format("%d: registering", i + 1)
+                                              : format("%d: %.0f %% grown", i + 1, 100.0 * std::min(done, 1.0));
+    ImGui::ProgressBar(static_cast<float>(std::min(done, 1.0)), {width, 0}, label.c_str());
   }
-  ImGui::SameLine();
-  ImGui::TextUnformatted("short-term grids");
   ImGui::Text("registrations accepted %llu, rejected %llu; translation scale %.4f",
               static_cast<unsigned long long>(snap.registrations_accepted),
               static_cast<unsigned long long>(snap.registrations_rejected), snap.translation_scale);

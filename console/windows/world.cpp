@@ -116,7 +116,7 @@ void WorldWindow::draw(bool* open, const View& v, Operator& op, Shared& shared) 
     const hal::Pose2 at = frames.to_plane(place.room, place.pose_in_room);
     const bool selected = shared.selected_place == place.name.view();
     canvas.circle(at.translation(), selected ? 0.18 : 0.12, kPlace, !selected, 2.0f);
-    canvas.text(at.translation(), kPlace, std::string(place.name.view()).c_str());
+    canvas.label(at.translation(), kPlace, std::string(place.name.view()).c_str());
   }
   canvas.pose(sim.truth().pose, robot.base.radius_m, kTruth, true);
   const auto room = v.snapshot().active_room;
