@@ -66,9 +66,9 @@ void Session::open_world(const SessionOptions& o) {
   ctl_options_ = sized_for_stored(host::sim::options_for(world), o.db_path);
   sim_ = std::make_unique<hal::sim::Simulator>(std::move(world), robot_, hal::sim::default_sim_config(), o.seed);
   sim_->set_people_enabled(o.people);
-  writer_ = std::make_unique<host::MapWriter>(o.db_path, host::RunInfo{sim_->world().name, o.seed, o.command_line});
   ctl_ = std::make_unique<cc::Controller>(robot_, ctl_options_);
-  load_map();
+  load_map();  // before the writer: a file refused here is left as it was
+  writer_ = std::make_unique<host::MapWriter>(o.db_path, host::RunInfo{sim_->world().name, o.seed, o.command_line});
   loop_ = std::make_unique<host::RunLoop>(*sim_, *ctl_);
   status_.rate = Rate::kRealTime;
   // The operator tells the robot where it was switched on, as the paper's operators did.

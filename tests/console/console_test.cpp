@@ -29,6 +29,7 @@ struct Run {
 
 // Runs the console with these arguments; its output (both streams) is kept.
 Run console(const test::TempDir& dir, const std::string& args) {
+  if (!std::getenv("DISPLAY")) FAIL("no X display: run the gui tests under Xvfb, `xvfb-run -a ctest --preset default -L gui`");
   const std::string out = dir.file("console.out");
   const std::string cmd = std::string(MAGELLAN_CONSOLE_PROGRAM) + " " + args + " > " + out + " 2>&1";
   const int raw = std::system(cmd.c_str());
