@@ -51,3 +51,11 @@ if(TARGET test_app)
   target_compile_definitions(test_app PRIVATE MAGELLAN_PROGRAM="$<TARGET_FILE:magellan>")
   add_dependencies(test_app magellan)
 endif()
+
+# The console's tests run the program (under a display: xvfb-run in CI) and read what it wrote.
+if(MAGELLAN_CONSOLE)
+  magellan_test_area(console PkgConfig::STB)
+  target_compile_definitions(test_console PRIVATE
+    MAGELLAN_CONSOLE_PROGRAM="$<TARGET_FILE:magellan-console>")
+  add_dependencies(test_console magellan-console)
+endif()
