@@ -53,9 +53,16 @@ struct Describe {
   std::string operator()(const cc::Recognized& m) const {
     const auto& r = m.result;
     if (r.status == controller::recognition::RecognitionStatus::kNoPlaces) return "recognition: no places taught";
-    return format("recognition: %s %s, score %d, margin %d, %lld evaluations",
-                  to_string(r.status), std::string(m.place_name.view()).c_str(), r.score, r.margin,
-                  static_cast<long long>(r.evaluations));
+    std::string text = format("recognition: %s %s, score %d, margin %d, %lld evaluations",
+                              to_string(r.status), std::string(m.place_name.view()).c_str(), r.score,
+                              r.margin, static_cast<long long>(r.evaluations));
+    if (r.status == controller::recognition::RecognitionStatus::kAmbiguous) {
+      text += std::string(" (") + to_string(r.ambiguity) + "; candidates";
+      for (int i = 0; i < r.candidate_count; ++i) text += " " + place_name(map, r.candidates[i].place);
+      text += ")";
+    }
+    if (r.resolved_by_prior) text += ", resolved by the pose prior";
+    return text;
   }
   std::string operator()(const cc::RoomChanged& m) const { return "room " + room_name(map, m.room) + " active"; }
   std::string operator()(const cc::SweepFailed&) const { return "the sweep did not complete"; }
@@ -74,6 +81,12 @@ struct Describe {
   }
   std::string operator()(const cc::RoomTransformSet& m) const {
     return "transform " + room_name(map, m.from) + " -> " + room_name(map, m.to) + " set";
+  }
+  std::string operator()(const cc::PlaceSimilarityUpdated& m) const {
+    const cm::Place& p = map.place(m.place);
+    if (p.similar_count == 0) return "place " + place_name(map, m.place) + " compared: alike to none";
+    return format("place %s compared: most alike %s (distinctness %.2f)", place_name(map, m.place).c_str(),
+                  place_name(map, p.similar[0].other).c_str(), p.similar[0].distinctness());
   }
   std::string operator()(const cc::LinkAdded& m) const {
     return format("link %s -> %s, confidence %.2f", place_name(map, m.from).c_str(),
