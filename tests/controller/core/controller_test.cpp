@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "controller/core/controller.hpp"
 #include "hal/io/robot_config_file.hpp"
@@ -172,4 +173,52 @@ TEST_CASE("identical inputs give identical controller state", "[integration]") {
   const std::uint64_t a = run(21);
   CHECK(a == run(21));
   CHECK(a != run(22));
+}
+
+// Teaching sweeps, the look-alike comparison that follows them, and recognitions with and
+// without a pose prior (the uncertainty fit and probe included) all run inside tick().
+TEST_CASE("teaching and the look-alike comparison and recognition allocate nothing in tick", "[integration]") {
+  auto sim = make_sim(12);
+  const hal::sim::World& w = sim.world();
+  Controller ctl(sim.config(), ControllerOptions{});
+  const std::string room = w.rooms.front().name;
+  const hal::Pose2 start = w.start;
+  const hal::Pose2 other{start.x + 1.2, start.y, start.theta};
+  const std::vector<Command> script = {
+      command::set_pose(start, room),       command::add_room_viewpoint(room),
+      command::teach_place("a", room),      command::go_to(other, false, 2),
+      command::teach_place("b", room),      command::recognize(false, 3),
+      command::recognize_with_pose_prior(0.5, false, 4)};
+  // Each command ends in one event of its own; the next is sent when it has.
+  auto ends_command = [](EventType t) {
+    return t == EventType::kPoseDefined || t == EventType::kViewpointAdded ||
+           t == EventType::kPlaceTaught || t == EventType::kGoalReached ||
+           t == EventType::kGoalFailed || t == EventType::kRecognized;
+  };
+  std::size_t next = 0, ended = 0;
+  std::uint64_t in_tick = 0;
+  int similarity = 0, recognized = 0, rejected = 0;
+  for (int t = 0; t < 40000 && recognized < 2 && rejected == 0; ++t) {
+    if (next < script.size() && next == ended) ctl.submit(script[next++]);
+    const hal::SensorFrame frame = sim.read();
+    hal::CommandFrame c;
+    {
+      test::AllocationScope scope;
+      c = ctl.tick(frame);
+      Event e;
+      while (ctl.poll(e)) {
+        similarity += e.type() == EventType::kPlaceSimilarityUpdated;
+        recognized += e.type() == EventType::kRecognized;
+        rejected += e.type() == EventType::kCommandRejected;
+        ended += ends_command(e.type());
+      }
+      in_tick += scope.allocations();
+    }
+    sim.write(c);
+    sim.advance();
+  }
+  CHECK(in_tick == 0);
+  CHECK(rejected == 0);
+  CHECK(similarity >= 2);  // both places compared with each other
+  CHECK(recognized == 2);
 }
