@@ -23,6 +23,9 @@ class RowBytes {
     return *this;
   }
   RowBytes& real(double v) {
+    // SQLite stores a REAL that is a whole number as an integer on disk, so -0.0 reads back
+    // as 0.0: both hash as 0.0.
+    if (v == 0.0) v = 0.0;
     std::int64_t bits = 0;
     std::memcpy(&bits, &v, sizeof bits);
     return integer(bits);

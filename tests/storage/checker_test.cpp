@@ -59,6 +59,26 @@ TEST_CASE("db check passes a sound database and lists what it checked", "[unit]"
   CHECK(item(r, "contents")->detail == "2 rooms, 3 places, 2 links, 1 link events, 0 runs, 0 place comparisons");
 }
 
+// SQLite keeps a whole-number REAL as an integer on disk, so -0.0 reads back as 0.0: a pose
+// or transform with a negative zero (a transform composed from rotations, say) still passes.
+TEST_CASE("poses and transforms with a negative zero pass the row checksums", "[unit]") {
+  test::TempDir dir;
+  const std::string path = dir.file("zero.db");
+  {
+    Database db(path, OpenMode::kReadWrite);
+    MapStore maps(db);
+    Batch batch(db);
+    maps.write_room({"lab", "", test::sample_grid("room", 64, 64, 1)});
+    maps.write_room({"hall", "", test::sample_grid("room", 64, 64, 2)});
+    maps.write_place({"desk", "lab", {-0.0, 2.0, -0.0}, test::sample_grid("place", 32, 32, 3)});
+    maps.write_transform({"lab", "hall", {-0.0, -3.6, -0.0}});
+    batch.commit();
+  }
+  const CheckReport r = check_database(path);
+  CHECK(r.faults.empty());
+  CHECK(r.ok());
+}
+
 TEST_CASE("a grid whose checksum fails is reported by grid id and owner", "[unit]") {
   test::TempDir dir;
   const std::string path = dir.file("sum.db");
