@@ -101,6 +101,44 @@ void refuse_binary(std::string_view text, const std::string& source) {
                         "); a map YAML is a few 'key: value' lines (the image is the .pgm file it names)");
 }
 
+// The image file named by an 'image: ' value, quotes removed.
+template <typename Fail>
+std::string image_value(std::string_view v, const Fail& fail) {
+  if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front())
+    v = v.substr(1, v.size() - 2);
+  if (v.empty()) fail("'image' must name the PGM file");
+  return std::string(v);
+}
+
+// An 'origin: [x, y, yaw]' value.
+template <typename Fail>
+hal::Pose2 origin_value(std::string_view value, const Fail& fail) {
+  if (value.size() < 2 || value.front() != '[' || value.back() != ']')
+    fail("'origin' must be [x, y, yaw] (metres, metres, radians)");
+  std::string_view inner = value.substr(1, value.size() - 2);
+  double v[3];
+  int n = 0;
+  while (true) {
+    const std::size_t comma = inner.find(',');
+    const std::string_view item = inner.substr(0, comma);
+    if (n == 3 || !parse_double(item, v[n])) fail("'origin' must be [x, y, yaw] (metres, metres, radians)");
+    ++n;
+    if (comma == std::string_view::npos) break;
+    inner.remove_prefix(comma + 1);
+  }
+  if (n != 3) fail("'origin' must be [x, y, yaw] (metres, metres, radians)");
+  return {v[0], v[1], hal::wrap_angle(v[2])};
+}
+
+void check_complete(const MapYaml& y, bool seen_image, bool seen_resolution, bool seen_origin,
+                    const std::string& source) {
+  if (!seen_image) throw ConfigError(source, 0, "missing key 'image'");
+  if (!seen_resolution) throw ConfigError(source, 0, "missing key 'resolution'");
+  if (!seen_origin) throw ConfigError(source, 0, "missing key 'origin'");
+  if (y.free_thresh > y.occupied_thresh)
+    throw ConfigError(source, 0, "'free_thresh' must not exceed 'occupied_thresh'");
+}
+
 }  // namespace
 
 MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
@@ -134,11 +172,7 @@ MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
       return v;
     };
     if (key == "image") {
-      std::string_view v = value;
-      if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'') && v.back() == v.front())
-        v = v.substr(1, v.size() - 2);
-      if (v.empty()) fail("'image' must name the PGM file");
-      y.image = std::string(v);
+      y.image = image_value(value, fail);
       y.image_line = line_no;
       seen_image = true;
     } else if (key == "resolution") {
@@ -146,22 +180,7 @@ MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
       if (y.resolution_m <= 0.0) fail("'resolution' must be positive");
       seen_resolution = true;
     } else if (key == "origin") {
-      if (value.size() < 2 || value.front() != '[' || value.back() != ']')
-        fail("'origin' must be [x, y, yaw] (metres, metres, radians)");
-      std::string_view inner = value.substr(1, value.size() - 2);
-      double v[3];
-      int n = 0;
-      while (true) {
-        const std::size_t comma = inner.find(',');
-        const std::string_view item = inner.substr(0, comma);
-        if (n == 3 || !parse_double(item, v[n]))
-          fail("'origin' must be [x, y, yaw] (metres, metres, radians)");
-        ++n;
-        if (comma == std::string_view::npos) break;
-        inner.remove_prefix(comma + 1);
-      }
-      if (n != 3) fail("'origin' must be [x, y, yaw] (metres, metres, radians)");
-      y.origin = {v[0], v[1], hal::wrap_angle(v[2])};
+      y.origin = origin_value(value, fail);
       seen_origin = true;
     } else if (key == "negate") {
       if (value == "0" || value == "false") y.negate = false;
@@ -180,11 +199,7 @@ MapYaml parse_map_yaml(std::string_view text, const std::string& source) {
            "occupied_thresh, free_thresh, mode");
     }
   }
-  if (!seen_image) throw ConfigError(source, 0, "missing key 'image'");
-  if (!seen_resolution) throw ConfigError(source, 0, "missing key 'resolution'");
-  if (!seen_origin) throw ConfigError(source, 0, "missing key 'origin'");
-  if (y.free_thresh > y.occupied_thresh)
-    throw ConfigError(source, 0, "'free_thresh' must not exceed 'occupied_thresh'");
+  check_complete(y, seen_image, seen_resolution, seen_origin, source);
   return y;
 }
 
