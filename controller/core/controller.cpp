@@ -34,7 +34,9 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       similarity_(options.recognition.rotations, options.recognition.search.search, options.max_places,
                   options.grid.width, options.grid.height),
       localizer_(options.localization, options.short_term_grids, options.grid,
-                 options.room_grid().width * options.room_grid().height, robot) {}
+                 options.room_grid().width * options.room_grid().height, robot),
+      network_(options.navigation.network, options.max_places, options.max_links),
+      driver_(options.navigation, robot) {}
 
 void Controller::load(const std::function<void(map::WorldMap&)>& fill) {
   if (snap_.ticks > 0) throw std::logic_error("a map can only be loaded before the first tick");
@@ -100,6 +102,7 @@ hal::Pose2 Controller::define_pose(const hal::Pose2& pose, hal::CommandFrame& ou
   out.define_steering_rad = hal::wrap_angle_positive(p.theta);
   out.define_turret_rad = hal::wrap_angle_positive(turret);
   odometry_.expect_definition(p, turret);
+  driver_.moved_frame(p * o.pose.inverse());  // the obstacle memory moves with the frame
   return p;
 }
 
@@ -115,13 +118,14 @@ bool Controller::sweeping_or_driving() const {
 }
 
 void Controller::on(const Command& c, const GoToPose& m, hal::CommandFrame&) {
-  if (snap_.activity != Activity::kIdle) return reject(c, RejectReason::kBusy);
+  if (snap_.activity != Activity::kIdle || navigating()) return reject(c, RejectReason::kBusy);
   if (!finite(m.pose)) return reject(c, RejectReason::kNotFinite);
   goal_command_id_ = c.id;
   motion_.start(m.pose, m.use_heading, snap_.timestamp_us);
 }
 
 void Controller::on(const Command&, const Stop&, hal::CommandFrame&) {
+  if (navigating()) nav_finish(NavOutcome::kCancelled);
   motion_.stop();
   sweep_.cancel();
   stretch_.cancel();
@@ -209,6 +213,7 @@ void Controller::step_recognition(hal::CommandFrame& out) {
   snap_.job_work += opt_.job_budget_per_tick;
   if (recognizer_.step(opt_.job_budget_per_tick) == match::SearchStatus::kDone) {
     snap_.activity = Activity::kIdle;
+    recognition_finished_ = true;
     const recognition::RecognitionResult& r = recognizer_.result();
     snap_.last_recognition = r;
     snap_.job_work = r.evaluations;
@@ -258,9 +263,11 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
   if (!localizer_.step(map_.room(room).grid, opt_.job_budget_per_tick)) return;
   const localization::RegistrationResult& r = localizer_.last();
   if (!r.accepted()) {
+    ++nav_.rejections_in_row;
     emit(0, Severity::kInfo, RegistrationRejected{r});
     return;
   }
+  nav_.rejections_in_row = 0;
   const hal::Pose2 before = odometry_.state().pose;
   const hal::Pose2 correction = localizer_.correction_for(before);
   const hal::Pose2 after = define_pose(correction * before, out);
@@ -298,6 +305,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   snap_.timestamp_us = frame.timestamp_us;
   ++snap_.ticks;
   odometry_.update(frame);
+  driver_.sense(frame, odometry_.state().pose, odometry_.state().turret_rad);
 
   Command c;
   while (inbox_.pop(c)) std::visit([&](const auto& m) { on(c, m, out); }, c.body);
@@ -312,12 +320,15 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
     step_motion(frame, &v);
     step_stretch(frame);
   } else {
-    step_motion(frame, &v);
+    if (navigating()) step_navigation(frame, out, &v);
+    else step_motion(frame, &v);
     step_localization(frame, out);
     // While the base drives, the turret scans for the short-term grids (see LocalizerOptions).
     const double scan = opt_.localization.turret_scan_radps;
+    const bool nav_driving = nav_.phase == NavPhase::kTraversing || nav_.phase == NavPhase::kReturning ||
+                             nav_.phase == NavPhase::kShortMove;
     if (opt_.localization.enabled && scan != 0.0 && snap_.active_room.valid() &&
-        motion_.mode() == motion::MotionMode::kDriving)
+        (motion_.mode() == motion::MotionMode::kDriving || nav_driving))
       v.turret_radps = std::clamp(scan, -robot_.base.max_turret_radps, robot_.base.max_turret_radps);
   }
   step_similarity();
@@ -333,6 +344,10 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   snap_.registrations_accepted = localizer_.stats().accepted;
   snap_.registrations_rejected = localizer_.stats().rejected;
   snap_.similarity_pending = similarity_.pending();
+  snap_.nav_phase = nav_.phase;
+  snap_.nav_goal = nav_.goal;
+  snap_.nav_current = nav_.current;
+  snap_.nav_link = nav_.link;
   return out;
 }
 

@@ -13,8 +13,10 @@
 // localization with short-term grids while the robot is idle or driving (paper 2.4).
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "controller/base/fixed_queue.hpp"
 #include "controller/core/messages.hpp"
@@ -27,6 +29,8 @@
 #include "controller/motion/goto_pose.hpp"
 #include "controller/motion/odometry.hpp"
 #include "controller/motion/sweep.hpp"
+#include "controller/navigation/place_network.hpp"
+#include "controller/navigation/reactive_driver.hpp"
 #include "controller/recognition/recognizer.hpp"
 #include "controller/recognition/similarity_job.hpp"
 #include "hal/frames.hpp"
@@ -71,6 +75,12 @@ struct Snapshot {
   // Look-alike places: comparisons of place grids still to make (recognition asks for a
   // larger lead between alike places once they are made).
   bool similarity_pending = false;
+  // Navigation (paper 2.5).
+  NavPhase nav_phase = NavPhase::kIdle;
+  PlaceId nav_goal;
+  PlaceId nav_current;             // where the robot was last recognized
+  base::LinkId nav_link;           // the link being traversed
+  navigation::DriveReport drive;   // the reactive driver's last decision
 };
 
 class Controller {
@@ -117,6 +127,34 @@ class Controller {
   void on(const Command& c, const Recognize& m, hal::CommandFrame& out);
   void on(const Command& c, const SetRoomTransform& m, hal::CommandFrame& out);
   void on(const Command& c, const AddLink& m, hal::CommandFrame& out);
+  void on(const Command& c, const NavigateTo& m, hal::CommandFrame& out);
+  void on(const Command& c, const CancelNavigation& m, hal::CommandFrame& out);
+  void on(const Command& c, const RecognizeNow& m, hal::CommandFrame& out);
+
+  // The navigation executive (controller_navigation.cpp).
+  bool navigating() const { return nav_.phase != NavPhase::kIdle; }
+  void step_navigation(const hal::SensorFrame& frame, hal::CommandFrame& out, motion::Velocities* v);
+  void nav_phase(NavPhase p);
+  void nav_recognize(bool with_prior);
+  void nav_recognition_done(hal::CommandFrame& out);
+  void nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
+  void nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
+  void nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
+  bool nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const;
+  void nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in_room, hal::CommandFrame& out, bool global,
+                 bool resolved);
+  void nav_plan();
+  void nav_start_link();
+  void nav_start_leg(NavPhase phase, hal::Vec2 to, double limit_s);
+  void nav_drive(const hal::SensorFrame& frame, hal::CommandFrame& out, motion::Velocities* v);
+  void nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& out);
+  void nav_switch_room(hal::CommandFrame& out);
+  void nav_link_failed(LinkFailure why, bool penalize);
+  void nav_short_move(NavPhase after);
+  void nav_lost(LostReason why);
+  void nav_learn(int count);
+  void nav_finish(NavOutcome outcome);
+  std::optional<hal::Vec2> place_in_active(PlaceId p) const;
   bool sweeping_or_driving() const;
   bool busy_for(const Stretch& s) const;  // whether a sweep or stretch cannot start now
 
@@ -170,6 +208,11 @@ class Controller {
   hal::Pose2 sweep_frame_;          // grid frame of a place / recognition sweep (odometry)
   bool pending_apply_ = false;      // a recognition result to adopt as the pose
   hal::Pose2 applied_pose_;
+  bool recognition_finished_ = false;  // a recognition ended since the executive last looked
+  navigation::PlaceNetwork network_;
+  navigation::ReactiveDriver driver_;
+  NavState nav_;
+  std::array<navigation::LinkChange, 16> changes_{};
   Snapshot snap_;
 };
 

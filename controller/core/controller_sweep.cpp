@@ -61,6 +61,11 @@ void Controller::step_sweep(const hal::SensorFrame& frame, motion::Velocities* v
     finish_sweep();
   } else if (a == motion::SweepAction::kFailed) {
     snap_.activity = Activity::kIdle;
+    if (navigating() && sweep_purpose_ == SweepPurpose::kRecognition) {
+      snap_.last_recognition = {};
+      snap_.last_recognition.status = recognition::RecognitionStatus::kUnknown;
+      recognition_finished_ = true;  // the executive takes it as no answer
+    }
     emit(sweep_command_.id, Severity::kError, SweepFailed{});
   }
 }

@@ -2,9 +2,9 @@
 
 namespace magellan::controller::core {
 
-static_assert(std::variant_size_v<CommandBody> == static_cast<std::size_t>(CommandType::kAddLink) + 1,
+static_assert(std::variant_size_v<CommandBody> == static_cast<std::size_t>(CommandType::kRecognizeNow) + 1,
               "CommandType lists CommandBody's alternatives in order");
-static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kPlaceSimilarityUpdated) + 1,
+static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kNavigationFinished) + 1,
               "EventType lists EventBody's alternatives in order");
 static_assert(std::is_trivially_copyable_v<Command>, "commands are plain data");
 static_assert(std::is_trivially_copyable_v<Event>, "events are plain data");
@@ -20,6 +20,9 @@ const char* to_string(CommandType t) {
     case CommandType::kRecognize: return "recognize";
     case CommandType::kSetRoomTransform: return "set room transform";
     case CommandType::kAddLink: return "add link";
+    case CommandType::kNavigateTo: return "navigate to";
+    case CommandType::kCancelNavigation: return "cancel navigation";
+    case CommandType::kRecognizeNow: return "recognize now";
   }
   return "?";
 }
@@ -51,6 +54,7 @@ const char* to_string(RejectReason r) {
     case RejectReason::kLinkCapacity: return "link capacity (max_links) reached";
     case RejectReason::kTransformCapacity: return "room transform capacity reached";
     case RejectReason::kBadStretch: return "stretch without scans, centre outside it, or beyond stretch_capacity";
+    case RejectReason::kNoNetwork: return "no taught places with links to navigate over";
   }
   return "?";
 }
@@ -72,6 +76,60 @@ const char* to_string(EventType t) {
     case EventType::kRoomTransformSet: return "room transform set";
     case EventType::kLinkAdded: return "link added";
     case EventType::kPlaceSimilarityUpdated: return "place similarity updated";
+    case EventType::kNavigationStarted: return "navigation started";
+    case EventType::kPhaseChanged: return "phase changed";
+    case EventType::kLocalized: return "localized";
+    case EventType::kRoutePlanned: return "route planned";
+    case EventType::kLinkStarted: return "link started";
+    case EventType::kLinkTraversed: return "link traversed";
+    case EventType::kLinkConfidenceChanged: return "link confidence changed";
+    case EventType::kLostDetected: return "lost detected";
+    case EventType::kNavigationFinished: return "navigation finished";
+  }
+  return "?";
+}
+
+const char* to_string(NavPhase p) {
+  switch (p) {
+    case NavPhase::kIdle: return "idle";
+    case NavPhase::kRecognizingStart: return "recognizing start";
+    case NavPhase::kShortMove: return "short move";
+    case NavPhase::kTraversing: return "traversing";
+    case NavPhase::kConfirming: return "confirming";
+    case NavPhase::kReturning: return "returning";
+    case NavPhase::kRelocalizing: return "relocalizing";
+  }
+  return "?";
+}
+
+const char* to_string(LinkFailure f) {
+  switch (f) {
+    case LinkFailure::kTimedOut: return "timed out";
+    case LinkFailure::kNoProgress: return "no progress";
+    case LinkFailure::kWrongPlace: return "wrong place";
+    case LinkFailure::kNotConfirmed: return "not confirmed";
+    case LinkFailure::kLost: return "lost";
+  }
+  return "?";
+}
+
+const char* to_string(LostReason r) {
+  switch (r) {
+    case LostReason::kRegistrations: return "registrations rejected";
+    case LostReason::kDisagreement: return "arrival disagreed";
+    case LostReason::kOperator: return "operator";
+  }
+  return "?";
+}
+
+const char* to_string(NavOutcome o) {
+  switch (o) {
+    case NavOutcome::kArrived: return "arrived";
+    case NavOutcome::kCancelled: return "cancelled";
+    case NavOutcome::kNoRoute: return "no route";
+    case NavOutcome::kAmbiguous: return "ambiguous";
+    case NavOutcome::kNotRecognized: return "not recognized";
+    case NavOutcome::kGaveUp: return "gave up";
   }
   return "?";
 }
@@ -118,6 +176,10 @@ Command set_room_transform(std::string_view from, std::string_view to, const hal
 Command add_link(std::string_view from, std::string_view to, double confidence, std::uint32_t id) {
   return {id, AddLink{Name(from), Name(to), confidence}};
 }
+
+Command navigate_to(std::string_view place, std::uint32_t id) { return {id, NavigateTo{Name(place)}}; }
+Command cancel_navigation(std::uint32_t id) { return {id, CancelNavigation{}}; }
+Command recognize_now(std::uint32_t id) { return {id, RecognizeNow{}}; }
 
 }  // namespace command
 

@@ -18,6 +18,7 @@
 #include "controller/base/fixed_string.hpp"
 #include "controller/base/ids.hpp"
 #include "controller/localization/registration.hpp"
+#include "controller/navigation/place_network.hpp"
 #include "controller/recognition/recognizer.hpp"
 #include "hal/geometry.hpp"
 
@@ -99,13 +100,26 @@ struct AddLink {
   double confidence = 0.5;
 };
 
+// Navigate to place `place` over the place network (paper 2.5): recognize the start place
+// globally, plan, traverse link by link confirming each arrival by recognition, learn the
+// links' confidences, re-plan after a failure. Answered by NavigationFinished.
+struct NavigateTo {
+  Name place;
+};
+// Stop navigating (the robot halts; NavigationFinished reports kCancelled).
+struct CancelNavigation {};
+// Stop, recognize globally and go on from the answer (an operator who knows the robot is lost;
+// idle, the answer becomes the pose).
+struct RecognizeNow {};
+
 using CommandBody = std::variant<GoToPose, Stop, SetPose, SetRoom, AddRoomViewpoint, TeachPlace,
-                                 Recognize, SetRoomTransform, AddLink>;
+                                 Recognize, SetRoomTransform, AddLink, NavigateTo, CancelNavigation,
+                                 RecognizeNow>;
 
 // The kinds of command, in the order of CommandBody's alternatives.
 enum class CommandType : std::uint8_t {
   kGoToPose, kStop, kSetPose, kSetRoom, kAddRoomViewpoint, kTeachPlace, kRecognize,
-  kSetRoomTransform, kAddLink,
+  kSetRoomTransform, kAddLink, kNavigateTo, kCancelNavigation, kRecognizeNow,
 };
 const char* to_string(CommandType t);
 
@@ -139,6 +153,9 @@ Command recognize_with_heading(double heading_prior_rad, bool apply = false, std
 Command set_room_transform(std::string_view from, std::string_view to, const hal::Pose2& from_to,
                            std::uint32_t id = 0);
 Command add_link(std::string_view from, std::string_view to, double confidence, std::uint32_t id = 0);
+Command navigate_to(std::string_view place, std::uint32_t id = 0);
+Command cancel_navigation(std::uint32_t id = 0);
+Command recognize_now(std::uint32_t id = 0);
 }  // namespace command
 
 // ---------------------------------------------------------------------------------------
@@ -170,6 +187,7 @@ enum class RejectReason : std::uint8_t {
   kLinkCapacity,      // more links than max_links
   kTransformCapacity, // more room transforms than the rooms allow
   kBadStretch,        // no scans, a centre outside them, or more held than stretch_capacity
+  kNoNetwork,         // navigation needs taught places with links
 };
 const char* to_string(RejectReason r);
 
@@ -248,16 +266,110 @@ struct LinkAdded {
   double confidence = 0.0;
 };
 
+// ---- Navigation (paper 2.5): the executive's steps, in order.
+
+// What the executive is doing.
+enum class NavPhase : std::uint8_t {
+  kIdle,
+  kRecognizingStart,  // sweep and global recognition where the robot stands
+  kShortMove,         // a short move to tell look-alike places apart
+  kTraversing,        // driving a link with the reactive behaviours
+  kConfirming,        // halted at odometric arrival: recognizing the place
+  kReturning,         // after a failed link: back to the nearer of its places
+  kRelocalizing,      // recognizing again after a failure or when lost
+};
+const char* to_string(NavPhase p);
+
+// Navigation to `goal` began.
+struct NavigationStarted {
+  PlaceId goal;
+};
+// The executive's phase changed.
+struct PhaseChanged {
+  NavPhase phase = NavPhase::kIdle;
+};
+// Where the executive knows the robot to be: recognized at `place` (global: without a pose
+// prior; resolved: an ambiguity settled by a short move).
+struct Localized {
+  PlaceId place;
+  bool global = true;
+  bool resolved = false;
+};
+// A route from `from` to the goal: route.links in order, with its cost.
+struct RoutePlanned {
+  PlaceId from;
+  PlaceId goal;
+  navigation::Route route;
+  int replans = 0;  // re-plans so far in this navigation
+};
+// Traversal of `link` began; time_limit_s is its time-out (from its length).
+struct LinkStarted {
+  base::LinkId link;
+  double confidence = 0.0;
+  double time_limit_s = 0.0;
+};
+// Why a traversal failed.
+enum class LinkFailure : std::uint8_t {
+  kTimedOut,      // the link's time limit passed
+  kNoProgress,    // no progress towards the place for a while (blocked)
+  kWrongPlace,    // arrival recognition found another place
+  kNotConfirmed,  // arrival recognition found no place
+  kLost,          // localization kept rejecting registrations on the way
+};
+const char* to_string(LinkFailure f);
+// The arrival at `link`'s place was confirmed by recognition (or the traversal failed).
+struct LinkTraversed {
+  base::LinkId link;
+  bool success = true;
+  LinkFailure failure = LinkFailure::kTimedOut;
+  double distance_m = 0.0;  // odometry distance driven on it
+  double seconds = 0.0;
+};
+// The network learned: `link`'s confidence moved from before to after.
+struct LinkConfidenceChanged {
+  base::LinkId link;
+  PlaceId from;
+  PlaceId to;
+  double before = 0.0;
+  double after = 0.0;
+  navigation::ChangeReason reason = navigation::ChangeReason::kSuccess;
+};
+enum class LostReason : std::uint8_t {
+  kRegistrations,   // localization rejected registrations lost_rejections times in a row
+  kDisagreement,    // an arrival's recognition disagreed with the expected place
+  kOperator,        // RecognizeNow
+};
+const char* to_string(LostReason r);
+// The executive believes the robot lost: it stops and recognizes globally.
+struct LostDetected {
+  LostReason reason = LostReason::kRegistrations;
+};
+enum class NavOutcome : std::uint8_t {
+  kArrived, kCancelled, kNoRoute, kAmbiguous, kNotRecognized, kGaveUp,
+};
+const char* to_string(NavOutcome o);
+struct NavigationFinished {
+  PlaceId goal;
+  NavOutcome outcome = NavOutcome::kArrived;
+  int links = 0;      // links traversed with success
+  int failures = 0;   // traversals that failed
+  int replans = 0;
+};
+
 using EventBody = std::variant<GoalReached, GoalFailed, Bumped, PoseDefined, ViewpointAdded,
                                PlaceTaught, Recognized, RoomChanged, SweepFailed, CommandRejected,
                                PoseCorrected, RegistrationRejected, RoomTransformSet, LinkAdded,
-                               PlaceSimilarityUpdated>;
+                               PlaceSimilarityUpdated, NavigationStarted, PhaseChanged, Localized,
+                               RoutePlanned, LinkStarted, LinkTraversed, LinkConfidenceChanged,
+                               LostDetected, NavigationFinished>;
 
 // The kinds of event, in the order of EventBody's alternatives.
 enum class EventType : std::uint8_t {
   kGoalReached, kGoalFailed, kBumped, kPoseDefined, kViewpointAdded, kPlaceTaught, kRecognized,
   kRoomChanged, kSweepFailed, kCommandRejected, kPoseCorrected, kRegistrationRejected,
-  kRoomTransformSet, kLinkAdded, kPlaceSimilarityUpdated,
+  kRoomTransformSet, kLinkAdded, kPlaceSimilarityUpdated, kNavigationStarted, kPhaseChanged,
+  kLocalized, kRoutePlanned, kLinkStarted, kLinkTraversed, kLinkConfidenceChanged, kLostDetected,
+  kNavigationFinished,
 };
 const char* to_string(EventType t);
 

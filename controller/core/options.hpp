@@ -9,6 +9,8 @@
 #include "controller/localization/localizer.hpp"
 #include "controller/motion/goto_pose.hpp"
 #include "controller/motion/sweep.hpp"
+#include "controller/navigation/reactive_driver.hpp"
+#include "controller/core/executive.hpp"
 #include "controller/recognition/recognizer.hpp"
 
 namespace magellan::controller::core {
@@ -63,6 +65,10 @@ struct ControllerOptions {
   motion::MotionOptions motion;
   // Continuous localization: short-term grids, registration, map adaptation (paper 2.4).
   localization::LocalizerOptions localization;
+  // Navigation (paper 2.5): the place network's update rule, the reactive behaviours and
+  // their arbiter (controller/navigation), and the executive that runs a trip.
+  navigation::NavigationOptions navigation;
+  ExecutiveOptions executive;
 };
 
 // Limits of every field (base::OptionCheck); the controller's constructor validates.

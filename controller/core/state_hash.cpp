@@ -56,6 +56,8 @@ void add(hal::Fnv1a& h, const Command& c) {
           add(h, m.from);
           add(h, m.to);
           h.add(m.confidence);
+        } else if constexpr (std::is_same_v<T, NavigateTo>) {
+          add(h, m.place);
         }
       },
       c.body);
@@ -87,6 +89,33 @@ std::uint64_t Controller::state_hash() const {
   h.add(similarity_.state_hash());
   h.add(pending_apply_);
   h.add(applied_pose_);
+  // Navigation: the executive's state, the network's clocks and the reactive driver.
+  h.add(nav_.phase);
+  h.add(nav_.command_id);
+  h.add(nav_.goal.value);
+  h.add(nav_.current.value);
+  h.add(nav_.route.count);
+  for (int i = 0; i < nav_.route.count; ++i) h.add(nav_.route.links[i].value);
+  h.add(nav_.route_index);
+  h.add(nav_.replans);
+  h.add(nav_.links_done);
+  h.add(nav_.failures);
+  h.add(nav_.link.value);
+  h.add(nav_.target.value);
+  h.add(nav_.switch_pending);
+  h.add(nav_.from);
+  h.add(nav_.to);
+  h.add(nav_.leg_started_us);
+  h.add(nav_.best_remaining_m);
+  h.add(nav_.best_us);
+  h.add(nav_.awaiting);
+  h.add(nav_.with_prior);
+  h.add(nav_.attempts);
+  h.add(nav_.candidate_count);
+  h.add(nav_.rejections_in_row);
+  h.add(recognition_finished_);
+  h.add(network_.state_hash());
+  h.add(driver_.state_hash());
   // What it knows: the map, the grid being built, continuous localization.
   h.add(map_.state_hash());
   h.add(scratch_grid_.state_hash());

@@ -1,0 +1,88 @@
+// The navigation executive's options and state (paper 2.5 and 3): a state machine stepped
+// inside the controller's tick (controller_navigation.cpp). It recognizes the start place,
+// plans over the place network, traverses link after link with the reactive driver, halts at
+// odometric arrival, confirms the place by recognition, teaches the network the outcome and
+// re-plans after a failure; it watches localization and, when the robot seems lost, stops
+// and recognizes globally.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "controller/base/ids.hpp"
+#include "controller/base/option_check.hpp"
+#include "controller/core/messages.hpp"
+#include "controller/navigation/place_network.hpp"
+#include "controller/recognition/recognizer.hpp"
+#include "hal/geometry.hpp"
+
+namespace magellan::controller::core {
+
+struct ExecutiveOptions {
+  // Odometric arrival: within this of the place's centre the robot halts and recognizes. A
+  // place is recognized within the search window (5 cells, 0.6 m) of its centre.
+  double arrive_m = 0.12;
+  // A link's time limit: base plus per metre of its length (driving at a third of cruise
+  // speed, plus a minute of waiting for people and turning).
+  double link_time_base_s = 60.0;
+  double link_time_per_m_s = 7.5;
+  // No progress: the distance to the place has not shrunk by progress_m for no_progress_s
+  // (a closed door; a person waits at most a few seconds and turns round).
+  double no_progress_s = 30.0;
+  double progress_m = 0.25;
+  // Lost: this many registrations rejected in a row while driving (about one every metre:
+  // the short-term grids mature every 8 ft, three staggered).
+  int lost_rejections = 4;
+  // Pose prior of arrival and re-localization recognitions (paper 2.3: the robot knew
+  // roughly where it was).
+  double prior_sigma_m = 0.5;
+  // A short move to tell look-alike places apart (within the recognition window), at most
+  // short_moves times before the answer "ambiguous".
+  double short_move_m = 0.35;
+  int short_moves = 2;
+  // Re-localization attempts (short moves between) before giving up.
+  int relocalize_attempts = 3;
+  // Re-plans in one navigation before giving up.
+  int max_replans = 12;
+  // Share of a link between rooms after which the next room's grid becomes active.
+  double room_switch_fraction = 0.5;
+};
+
+void check(const ExecutiveOptions& o, const base::OptionCheck& c);
+
+// The executive's state (hashed by the controller).
+struct NavState {
+  NavPhase phase = NavPhase::kIdle;
+  std::uint32_t command_id = 0;
+  PlaceId goal;
+  PlaceId current;            // where the robot was last recognized (invalid: unknown)
+  navigation::Route route;
+  int route_index = 0;
+  int replans = 0;
+  int links_done = 0;
+  int failures = 0;
+  // The link being driven (or the leg of a short move / return).
+  base::LinkId link;
+  PlaceId target;
+  RoomId target_room;         // the room the target place is in
+  bool switch_pending = false;
+  hal::Vec2 from;             // leg's line, active room frame
+  hal::Vec2 to;
+  std::uint64_t leg_started_us = 0;
+  double leg_limit_s = 0.0;
+  double leg_start_distance_m = 0.0;
+  double best_remaining_m = 0.0;
+  std::uint64_t best_us = 0;
+  // Recognition the executive waits for.
+  bool awaiting = false;
+  bool with_prior = false;
+  int attempts = 0;           // short moves / re-localizations so far
+  // Ambiguity at the start: the candidates and the pose (odometry) they were seen at.
+  std::array<recognition::Candidate, recognition::kMaxCandidates> candidates{};
+  int candidate_count = 0;
+  hal::Pose2 candidates_at;
+  NavPhase after_move = NavPhase::kRecognizingStart;  // what the short move serves
+  int rejections_in_row = 0;  // registrations rejected since the last accepted one
+};
+
+}  // namespace magellan::controller::core
