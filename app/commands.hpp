@@ -12,5 +12,8 @@ void add_db_command(CLI::App& app);
 void add_map_command(CLI::App& app);
 void add_localize_command(CLI::App& app);
 void add_carmen_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
+void add_navigate_command(CLI::App& app);
+void add_links_command(CLI::App& app);
 
 }  // namespace magellan::app

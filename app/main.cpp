@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
   magellan::app::add_map_command(app);
   magellan::app::add_localize_command(app);
   magellan::app::add_carmen_command(app);
+  magellan::app::add_experiment_command(app);
+  magellan::app::add_navigate_command(app);
+  magellan::app::add_links_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -175,6 +175,38 @@ JOIN places o ON o.id = s.other_id
 ORDER BY p.name, s.rank;
 )sql";
 
+// Version 3: adaptive navigation. A link's confidence also changes by recovery (a failed
+// link coming back with time or with successes nearby, docs/navigation.md), recorded as
+// outcome 'recovery' without counting a traversal. SQLite cannot change a CHECK in place:
+// the table is rebuilt with its rows, indexes and the view that reads it.
+constexpr const char* kSchemaV3 = R"sql(
+DROP VIEW link_confidence;
+CREATE TABLE link_events_v3 (
+  id                INTEGER PRIMARY KEY,
+  run_id            INTEGER REFERENCES runs (id) ON DELETE SET NULL,
+  tick              INTEGER NOT NULL CHECK (tick >= 0),
+  link_id           INTEGER NOT NULL REFERENCES links (id) ON DELETE CASCADE,
+  outcome           TEXT    NOT NULL CHECK (outcome IN ('success', 'failure', 'recovery')),
+  confidence_before REAL    NOT NULL CHECK (confidence_before > 0 AND confidence_before <= 1),
+  confidence_after  REAL    NOT NULL CHECK (confidence_after > 0 AND confidence_after <= 1)
+) STRICT;
+INSERT INTO link_events_v3 SELECT id, run_id, tick, link_id, outcome, confidence_before, confidence_after FROM link_events;
+DROP TABLE link_events;
+ALTER TABLE link_events_v3 RENAME TO link_events;
+CREATE INDEX link_events_link ON link_events (link_id, id);
+CREATE INDEX link_events_run ON link_events (run_id);
+CREATE VIEW link_confidence AS
+SELECT pf.name AS from_place, pt.name AS to_place, l.confidence, l.successes, l.failures,
+       e.outcome AS last_outcome, r.started_at AS last_run_started_at, e.run_id AS last_run,
+       e.tick AS last_tick
+FROM links l
+JOIN places pf ON pf.id = l.from_place
+JOIN places pt ON pt.id = l.to_place
+LEFT JOIN link_events e ON e.id = (SELECT max(id) FROM link_events WHERE link_id = l.id)
+LEFT JOIN runs r ON r.id = e.run_id
+ORDER BY pf.name, pt.name;
+)sql";
+
 }  // namespace
 
 const std::vector<Migration>& migrations() {
@@ -182,6 +214,7 @@ const std::vector<Migration>& migrations() {
       {"rooms, room transforms, grids, places, links, link events, runs, recognition results",
        kSchemaV1},
       {"look-alike places: place_similarity, place_similarity_complete", kSchemaV2},
+      {"link recovery: link_events outcome 'recovery'", kSchemaV3},
   };
   return list;
 }

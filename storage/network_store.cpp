@@ -24,7 +24,12 @@ constexpr const char* kLinkJoin =
 }  // namespace
 
 const char* to_string(LinkOutcome outcome) {
-  return outcome == LinkOutcome::kSuccess ? "success" : "failure";
+  switch (outcome) {
+    case LinkOutcome::kSuccess: return "success";
+    case LinkOutcome::kFailure: return "failure";
+    case LinkOutcome::kRecovery: return "recovery";
+  }
+  return "?";
 }
 
 std::int64_t NetworkStore::place_id(const std::string& name) {
@@ -115,7 +120,9 @@ LinkEvent NetworkStore::apply_outcome(std::int64_t run_id, std::int64_t tick,
     SQLite::Statement update(db_.sql(),
                              outcome == LinkOutcome::kSuccess
                                  ? "UPDATE links SET confidence = ?, successes = successes + 1 WHERE id = ?"
-                                 : "UPDATE links SET confidence = ?, failures = failures + 1 WHERE id = ?");
+                             : outcome == LinkOutcome::kFailure
+                                 ? "UPDATE links SET confidence = ?, failures = failures + 1 WHERE id = ?"
+                                 : "UPDATE links SET confidence = ? WHERE id = ?");
     update.bind(1, confidence_after);
     update.bind(2, link);
     update.exec();
@@ -151,8 +158,9 @@ std::vector<LinkEvent> NetworkStore::events(const char* where, std::int64_t key)
     while (q.executeStep())
       out.push_back({q.getColumn(0).getInt64(), q.getColumn(1).getInt64(),
                      q.getColumn(2).getString(), q.getColumn(3).getString(),
-                     q.getColumn(4).getString() == "success" ? LinkOutcome::kSuccess
-                                                             : LinkOutcome::kFailure,
+                     q.getColumn(4).getString() == "success"   ? LinkOutcome::kSuccess
+                     : q.getColumn(4).getString() == "failure" ? LinkOutcome::kFailure
+                                                               : LinkOutcome::kRecovery,
                      q.getColumn(5).getDouble(), q.getColumn(6).getDouble()});
     return out;
   });

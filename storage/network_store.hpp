@@ -26,7 +26,8 @@ class NetworkStore {
   // Removes the link and its history; false when there was none.
   bool remove_link(const std::string& from, const std::string& to);
 
-  // Records a traversal of an existing link: counts one success or failure, sets the
+  // Records a traversal of an existing link: counts one success or failure (a recovery
+  // counts nothing), sets the
   // confidence the controller computed, and appends the event (confidence before = the
   // stored one), all in one step. run_id 0 = outside a recorded run. Returns the event.
   LinkEvent apply_outcome(std::int64_t run_id, std::int64_t tick, const std::string& from,

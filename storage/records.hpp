@@ -68,8 +68,10 @@ struct LinkRecord {
   bool operator==(const LinkRecord&) const = default;
 };
 
-enum class LinkOutcome { kSuccess, kFailure };
-const char* to_string(LinkOutcome outcome);  // "success" / "failure"
+// A traversal's outcome, or a recovery (a failed link's confidence rising again with time or
+// with successes nearby: no traversal counted).
+enum class LinkOutcome { kSuccess, kFailure, kRecovery };
+const char* to_string(LinkOutcome outcome);  // "success" / "failure" / "recovery"
 
 // One change of a link's confidence after a traversal.
 struct LinkEvent {
