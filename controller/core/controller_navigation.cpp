@@ -122,7 +122,7 @@ void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in
   if (room_changed) emit(nav_.command_id, Severity::kInfo, RoomChanged{room});
   nav_.current = place;
   nav_.rejections_in_row = 0;
-  emit(nav_.command_id, Severity::kInfo, Localized{place, global, resolved});
+  emit(nav_.command_id, Severity::kInfo, Localized{place, global, resolved, nav_.hypothesis});
 }
 
 void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
@@ -135,8 +135,16 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
     nav_adopt(found.place, found.room, found.pose_in_room, out, true, true);
     return nav_plan();
   }
-  if (nav_.attempts >= opt_.executive.short_moves)
-    return nav_finish(r.status == RecognitionStatus::kAmbiguous ? NavOutcome::kAmbiguous : NavOutcome::kNotRecognized);
+  const bool look_alike = r.status == RecognitionStatus::kAmbiguous &&
+                          r.ambiguity == recognition::Ambiguity::kLookAlike && r.candidate_count > 0;
+  if (look_alike || nav_.attempts >= opt_.executive.short_moves) {
+    if (r.status != RecognitionStatus::kAmbiguous || r.candidate_count == 0) return nav_finish(NavOutcome::kNotRecognized);
+    // Context: drive the first link from the best candidate and recognize its arrival globally.
+    const recognition::Candidate& best = r.candidates[0];
+    nav_.hypothesis = true;
+    nav_adopt(best.place, best.room, best.pose_in_room, out, true, false);
+    return nav_plan();
+  }
   // Never a guess: move a little and look again, keeping the candidates for the next answer.
   nav_.candidate_count = r.status == RecognitionStatus::kAmbiguous ? r.candidate_count : 0;
   for (int i = 0; i < nav_.candidate_count; ++i) nav_.candidates[static_cast<std::size_t>(i)] = r.candidates[static_cast<std::size_t>(i)];
@@ -167,6 +175,19 @@ bool Controller::nav_resolve(const recognition::RecognitionResult& r, recognitio
 }
 
 void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
+  if (nav_.hypothesis) {
+    // The start was a hypothesis: a recognized arrival settles it; the link learns nothing.
+    nav_.hypothesis = false;
+    if (recognized(r) && r.place != nav_.target) {
+      nav_link_failed(LinkFailure::kWrongPlace, false);
+      nav_adopt(r.place, r.room, r.pose_in_room, out, true, true);
+      return nav_plan();
+    }
+    if (!recognized(r)) {
+      nav_link_failed(LinkFailure::kNotConfirmed, false);
+      return nav_lost(LostReason::kDisagreement);
+    }
+  }
   if (recognized(r) && r.place == nav_.target) {
     const int n = network_.record(map_, nav_.link, true, snap_.timestamp_us, changes_.data(),
                                   static_cast<int>(changes_.size()));
@@ -266,6 +287,7 @@ void Controller::nav_short_move(NavPhase after) {
 
 void Controller::nav_lost(LostReason why) {
   emit(nav_.command_id, Severity::kWarning, LostDetected{why});
+  nav_.hypothesis = false;
   nav_.current = PlaceId{};
   nav_.attempts = 0;
   nav_phase(NavPhase::kRelocalizing);
@@ -339,9 +361,10 @@ void Controller::nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& 
     case NavPhase::kTraversing:
       if (arrived) {
         nav_phase(NavPhase::kConfirming);
-        return nav_recognize(true);
+        return nav_recognize(!nav_.hypothesis);
       }
-      nav_link_failed(why, true);
+      nav_link_failed(why, !nav_.hypothesis);
+      nav_.hypothesis = false;  // where the robot is will be recognized on the way back
       {
         // Back to the nearer place of the link, by odometry, to recognize there.
         const map::Link& l = map_.link(nav_.link);

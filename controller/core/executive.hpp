@@ -83,6 +83,10 @@ struct NavState {
   hal::Pose2 candidates_at;
   NavPhase after_move = NavPhase::kRecognizingStart;  // what the short move serves
   int rejections_in_row = 0;  // registrations rejected since the last accepted one
+  // The start is a hypothesis: look-alike places a short move cannot tell apart. The first
+  // link is driven from the best candidate and its arrival recognized globally; only a
+  // recognized arrival settles where the robot started, and nothing is learned before.
+  bool hypothesis = false;
 };
 
 }  // namespace magellan::controller::core

@@ -294,6 +294,9 @@ struct Localized {
   PlaceId place;
   bool global = true;
   bool resolved = false;
+  // A hypothesis among look-alike places (the best candidate), to be settled by recognizing
+  // the first arrival globally (see NavState::hypothesis); nothing is learned until then.
+  bool hypothesis = false;
 };
 // A route from `from` to the goal: route.links in order, with its cost.
 struct RoutePlanned {

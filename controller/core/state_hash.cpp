@@ -113,6 +113,7 @@ std::uint64_t Controller::state_hash() const {
   h.add(nav_.attempts);
   h.add(nav_.candidate_count);
   h.add(nav_.rejections_in_row);
+  h.add(nav_.hypothesis);
   h.add(recognition_finished_);
   h.add(network_.state_hash());
   h.add(driver_.state_hash());

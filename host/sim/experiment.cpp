@@ -55,7 +55,7 @@ std::string describe(const Event& e, const core::Controller& ctl) {
       << " (margin " << m->result.margin << (m->result.resolved_by_prior ? ", resolved by the pose prior" : "") << ")";
   } else if (const auto* m = e.get<core::Localized>()) {
     s << "localized at " << name_of(ctl, m->place) << (m->global ? " (global)" : " (with pose prior)")
-      << (m->resolved ? ", ambiguity resolved by a short move" : "");
+      << (m->resolved ? ", ambiguity resolved" : "") << (m->hypothesis ? ", a hypothesis among look-alikes" : "");
   } else if (const auto* m = e.get<core::RoutePlanned>()) {
     s << (m->replans == 0 ? "plan: " : "re-plan: ") << name_of(ctl, m->from);
     for (int i = 0; i < m->route.count; ++i) {
