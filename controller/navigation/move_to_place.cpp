@@ -38,7 +38,7 @@ void MoveToPlace::vote(const DriveContext& ctx, const CandidateSet& cs, Votes* v
       case CandidateKind::kArc: {
         const double s = std::min(opt_.probe_m, std::max(0.05, d0));
         const double d1 = (target - along(ctx.pose, c, s, vmax).translation()).norm();
-        v = std::clamp((d0 - d1) / s, -1.0, 1.0);
+        v = 0.8 * std::clamp((d0 - d1) / s, -1.0, 1.0);
         // Far from the goal faster is better; near it slower (odometric arrival is a halt).
         const double f = c.speed_mps / vmax;
         v += to_goal > opt_.near_goal_m ? 0.15 * f : -0.3 * f * (1.0 - to_goal / std::max(opt_.near_goal_m, 1e-6));

@@ -43,6 +43,8 @@ class ObstacleMemory {
 
   // Adds the fresh readings of a frame taken at the odometry pose / turret angle given.
   void add(const hal::SensorFrame& f, const hal::Pose2& pose, double turret_rad);
+  // Adds one point (what add() does per reading; tests place obstacles with it).
+  void add_point(const ObstaclePoint& p) { push(p); }
   // Moves every point by t (an encoder redefinition: pose' = t * pose).
   void transform(const hal::Pose2& t);
   void clear() { points_.clear(), next_ = 0; }
