@@ -51,6 +51,7 @@ void add_navigate_command(CLI::App& app) {
   cmd->add_option("--to", args->o.trip_to, "The place to go to")->required();
   cmd->add_option("--from", args->o.trip_from, "The place the robot is put down near (default: the world's start pose)");
   cmd->add_option("--seed", args->o.seed, "Seed of the simulator")->capture_default_str();
+  cmd->add_option("--kidnap-at", args->o.kidnap_at_s, "Seconds into the trip at which the robot is carried to another room");
   cmd->add_option("--json", args->json, "Also write the trip's figures as JSON to this file");
   cmd->callback([args] { run(*args); });
 }

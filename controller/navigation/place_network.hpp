@@ -41,13 +41,16 @@ struct NetworkOptions {
   // Floor of the confidence: it stays in (0, 1] and a link is never forgotten.
   double min_confidence = 0.02;
   // Level a failed link recovers towards, and the time constant of the recovery (simulated
-  // or robot time): a link at the floor comes back to 0.2 (cost 5, a detour's cost) in about
-  // 0.5 * recovery_time_s.
+  // or robot time): a link abandoned at 0.0625 comes back to 0.2 (cost 5, a detour of well
+  // trusted links) in 0.38 * recovery_time_s, about 23 minutes: several trips, so a door
+  // that stays closed is tried again only now and then, while between the failures of one
+  // trip (a minute or two) it recovers by a few hundredths, too little to keep it in use.
   double recovery_level = 0.5;
-  double recovery_time_s = 600.0;
+  double recovery_time_s = 3600.0;
   // Share of the way to recovery_level that a success on a link sharing a place moves a
-  // failed link: travel nearby that works is weak evidence that the surroundings are open.
-  double neighbour_gain = 0.1;
+  // failed link: travel nearby that works is weak evidence that the surroundings are open
+  // (0.02: about 0.01 per success at the floor, a tenth of the time recovery per trip).
+  double neighbour_gain = 0.02;
   // Smallest recovery reported as a change (smaller ones wait until they add up).
   double recovery_step = 0.01;
   // Added cost per metre of a link's length (0: the paper's 1 / confidence alone).

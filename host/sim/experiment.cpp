@@ -237,6 +237,9 @@ struct TaskWatch {
       if (r.is_blocked(m->link)) t.used_blocked = true;
     } else if (const auto* m = e.get<core::LinkTraversed>()) {
       if (!m->success && r.is_blocked(m->link)) ++t.blocked_failures;
+      // A failed traversal after a kidnap also stops the robot and has it recognize again.
+      if (!m->success && kidnap_us != 0 && t.noticed_after_s < 0)
+        t.noticed_after_s = static_cast<double>(e.timestamp_us - kidnap_us) * 1e-6;
     } else if (const auto* m = e.get<core::LinkConfidenceChanged>()) {
       r.res.changes.push_back({t.index, name_of(r.ctl, m->from), name_of(r.ctl, m->to),
                                controller::navigation::to_string(m->reason), m->before, m->after});

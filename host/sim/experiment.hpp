@@ -51,7 +51,8 @@ struct TaskRecord {
   bool used_blocked = false;         // a blocked link was attempted in this task
   int blocked_failures = 0;          // failed attempts on blocked links in this task
   double kidnapped_at_s = -1.0;      // task time of the kidnap (-1: none)
-  double noticed_after_s = -1.0;     // kidnap to the first LostDetected
+  double noticed_after_s = -1.0;     // kidnap to the first LostDetected or failed traversal
+                                     // (the executive stops and recognizes again)
   std::vector<std::string> visited;  // places confirmed in order (the start first)
 };
 

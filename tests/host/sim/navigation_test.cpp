@@ -1,0 +1,141 @@
+// Adaptive navigation on the simulator (paper 2.5 and 3): one trip, a blocked door, a
+// kidnapped robot, the executive allocating nothing in the tick, and an experiment that
+// repeats itself from one seed.
+#include <catch2/catch.hpp>
+
+#include <sstream>
+
+#include "host/sim/experiment.hpp"
+#include "host/sim/teaching.hpp"
+#include "tests/support/alloc_counter.hpp"
+#include "tests/support/controller_rig.hpp"
+
+using namespace magellan;
+using controller::core::Event;
+using controller::core::EventType;
+using host::sim::ExperimentOptions;
+using host::sim::ExperimentResult;
+using host::sim::TaskRecord;
+
+namespace {
+
+std::string fingerprint(const ExperimentResult& r) {
+  std::ostringstream s;
+  s.precision(17);
+  for (const TaskRecord& t : r.tasks)
+    s << t.from << t.to << t.outcome << t.start_err_in << t.arrival_err_in << t.path_m << t.sim_s << t.collisions
+      << t.links << t.failures << '\n';
+  for (const auto& c : r.changes) s << c.from << c.to << c.reason << c.before << c.after << '\n';
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("one trip: start recognized, every arrival confirmed, no contact", "[integration]") {
+  ExperimentOptions o;
+  o.world = "ncarai";
+  o.trip_from = "library_north";
+  o.trip_to = "office_west";
+  o.seed = 3;
+  std::vector<EventType> seen;
+  const ExperimentResult r = host::sim::run_experiment(o, [&](int, const Event& e, const std::string&) {
+    seen.push_back(e.type());
+  });
+  REQUIRE(r.tasks.size() == 1);
+  const TaskRecord& t = r.tasks.front();
+  CHECK(t.succeeded);
+  CHECK(t.start_recognized);
+  CHECK(t.links == 2);
+  CHECK(t.failures == 0);
+  CHECK(t.collisions == 0);
+  CHECK(t.arrival_offset_in < 12.0);
+  CHECK(t.visited.front() == "library_north");
+  CHECK(t.visited.back() == "office_west");
+  for (EventType k : {EventType::kNavigationStarted, EventType::kRoutePlanned, EventType::kLinkStarted,
+                      EventType::kLinkTraversed, EventType::kLinkConfidenceChanged, EventType::kRoomChanged,
+                      EventType::kNavigationFinished})
+    CHECK(std::find(seen.begin(), seen.end(), k) != seen.end());
+}
+
+TEST_CASE("a closed door: the link's confidence falls, the planner goes round, every task arrives", "[integration]") {
+  ExperimentOptions o;
+  o.world = "ncarai";
+  o.block = "library_office_door";
+  o.task_limit = 3;  // the second and third cross that door
+  o.repeat = 2;
+  o.seed = 5;
+  const ExperimentResult r = host::sim::run_experiment(o);
+  CHECK(r.succeeded() == static_cast<int>(r.tasks.size()));
+  CHECK(r.collisions() == 0);
+  REQUIRE(r.blocked_links.size() == 2);
+  double lowest = 1.0;
+  int failures = 0;
+  for (const auto& c : r.changes)
+    if (c.from == "library_south" && c.to == "office_west") {
+      lowest = std::min(lowest, c.after);
+      failures += c.reason == "failure";
+    }
+  CHECK(lowest < 0.1);
+  CHECK(failures >= 3);
+  // After the first trip across the door learned, the later ones go round without trying.
+  CHECK(r.attempts_before_reroute >= 1);
+  CHECK(r.attempts_before_reroute <= 4);
+  CHECK_FALSE(r.tasks.back().used_blocked);
+}
+
+TEST_CASE("a kidnapped robot notices, recognizes where it is and completes the task", "[integration]") {
+  ExperimentOptions o;
+  o.world = "ncarai";
+  o.trip_from = "library_south";
+  o.trip_to = "lounge_south";
+  o.kidnap_at_s = 100.0;
+  o.seed = 7;
+  const ExperimentResult r = host::sim::run_experiment(o);
+  const TaskRecord& t = r.tasks.front();
+  REQUIRE(t.kidnapped_at_s > 0);
+  CHECK(t.noticed_after_s >= 0);
+  CHECK(t.noticed_after_s <= 30.0);
+  CHECK(t.succeeded);
+  CHECK(t.collisions == 0);
+}
+
+TEST_CASE("the same experiment from one seed gives the same figures", "[integration]") {
+  ExperimentOptions o;
+  o.world = "ncarai";
+  o.task_limit = 3;
+  o.seed = 11;
+  CHECK(fingerprint(host::sim::run_experiment(o)) == fingerprint(host::sim::run_experiment(o)));
+}
+
+TEST_CASE("the executive allocates nothing in the tick while it navigates", "[integration]") {
+  test::Rig rig("ncarai", 13, host::sim::options_for(hal::sim::load_world("ncarai")));
+  rig.teach();
+  const hal::sim::World& w = rig.sim.world();
+  host::sim::put_down(rig.sim, w.find_place("library_south")->pose);
+  rig.ctl.submit(controller::core::command::navigate_to("lounge_south", 1));
+  std::uint64_t in_tick = 0;
+  bool finished = false, arrived = false;
+  int links = 0;
+  for (int t = 0; t < 20000 && !finished; ++t) {
+    const hal::SensorFrame frame = rig.sim.read();
+    hal::CommandFrame c;
+    {
+      test::AllocationScope scope;
+      c = rig.ctl.tick(frame);
+      Event e;
+      while (rig.ctl.poll(e)) {
+        if (const auto* f = e.get<controller::core::NavigationFinished>()) {
+          finished = true;
+          arrived = f->outcome == controller::core::NavOutcome::kArrived;
+        }
+        if (const auto* l = e.get<controller::core::LinkTraversed>()) links += l->success ? 1 : 0;
+      }
+      in_tick += scope.allocations();
+    }
+    rig.sim.write(c);
+    rig.sim.advance();
+  }
+  CHECK(in_tick == 0);
+  CHECK(arrived);
+  CHECK(links >= 2);
+}
