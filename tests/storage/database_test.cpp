@@ -35,7 +35,7 @@ TEST_CASE("a new database gets the schema, WAL, foreign keys and full sync", "[u
   Database db(path, OpenMode::kReadWrite);
   CHECK(db.opened_version() == 0);
   CHECK(pragma(db, "user_version") == latest_schema_version());
-  CHECK(latest_schema_version() == 2);
+  CHECK(latest_schema_version() == 3);
   CHECK(static_cast<std::uint32_t>(pragma(db, "application_id")) == kApplicationId);
   CHECK(text_pragma(db, "journal_mode") == "wal");
   CHECK(pragma(db, "foreign_keys") == 1);
