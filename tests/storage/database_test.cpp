@@ -36,7 +36,7 @@ TEST_CASE("a new database gets the schema, WAL, foreign keys and full sync", "[u
   Database db(path, OpenMode::kReadWrite);
   CHECK(db.opened_version() == 0);
   CHECK(pragma(db, "user_version") == latest_schema_version());
-  CHECK(latest_schema_version() == 3);
+  CHECK(latest_schema_version() == 4);
   CHECK(static_cast<std::uint32_t>(pragma(db, "application_id")) == kApplicationId);
   CHECK(text_pragma(db, "journal_mode") == "wal");
   CHECK(pragma(db, "foreign_keys") == 1);
@@ -107,7 +107,7 @@ void write_version_1(const std::string& path) {
   tx.commit();
 }
 
-TEST_CASE("a version 1 database with a map is upgraded to version 3 with its rows checksummed",
+TEST_CASE("a version 1 database with a map is upgraded to version 4 with its rows checksummed",
           "[unit]") {
   test::TempDir dir;
   const std::string path = dir.file("v1.db");
@@ -115,7 +115,7 @@ TEST_CASE("a version 1 database with a map is upgraded to version 3 with its row
   {
     Database db(path, OpenMode::kReadWrite);
     CHECK(db.opened_version() == 1);
-    CHECK(pragma(db, "user_version") == 3);
+    CHECK(pragma(db, "user_version") == 4);
     SQLite::Statement similarity(db.sql(), "SELECT count(*) FROM place_similarity");
     REQUIRE(similarity.executeStep());
     CHECK(similarity.getColumn(0).getInt() == 0);
