@@ -64,7 +64,7 @@ TEST_CASE("the distance option adds length to the cost", "[unit]") {
   CHECK_THAT(PlaceNetwork::length_m(r.m, r.link(r.a, r.b)), WithinAbs(2.0, 1e-9));
 }
 
-TEST_CASE("success raises, failure lowers, both stay in (0, 1]", "[unit]") {
+TEST_CASE("success raises and failure lowers, both staying above 0 and at most 1", "[unit]") {
   Ring r;
   PlaceNetwork net({}, 8, 32);
   LinkChange ch[16];
