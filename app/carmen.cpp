@@ -5,12 +5,13 @@
 // traversal and localizes over the whole log from noisy odometry, beside dead reckoning.
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "hal/carmen/carmen_backend.hpp"
 #include "host/carmen/localization_run.hpp"
@@ -67,6 +68,7 @@ struct Progress {
 };
 
 void run_map(const CarmenArgs& a) {
+  check_files({{"--log", a.log}}, {{"--out", a.out}, {"--out (its image)", storage::export_image_path(a.out)}});
   const hal::carmen::CarmenLog log = hal::carmen::read_log(a.log);
   print_log(log);
   const hc::LogMap m = hc::build_map(log, a.resolution_m);
@@ -163,8 +165,7 @@ void write_recognition_json(const CarmenArgs& a, const hc::RecognitionRun& r, co
 }
 
 void write_recognition_csv(const std::string& path, const hc::RecognitionRun& r) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  std::ostringstream f;
   f << "trial,place,scan,offset_m,heading_change_deg,true_x_m,true_y_m,true_theta_deg,answer,status,"
        "x_m,y_m,theta_deg,trans_err_in,rot_err_deg,correct,score,margin,agreement,deficit_x,deficit_y,match_ms,"
        "evaluations\n";
@@ -176,11 +177,12 @@ void write_recognition_csv(const std::string& path, const hc::RecognitionRun& r)
       << hal::rad_to_deg(t.estimate.theta) << ',' << t.trans_err_m * kInchesPerMetre << ',' << t.rot_err_deg
       << ',' << t.correct << ',' << t.score << ',' << t.margin << ',' << t.agreement << ',' << t.deficit_x << ',' << t.deficit_y << ',' << t.match_ms << ',' << t.evaluations << '\n';
   }
-  if (!f) throw std::runtime_error("error writing " + path);
+  host::write_text(path, f.str());
   std::cout << "wrote " << path << '\n';
 }
 
 void run_recognize(const CarmenArgs& a) {
+  check_files({{"--log", a.log}}, {{"--json", a.json}, {"--csv", a.csv}});
   const hal::carmen::CarmenLog log = hal::carmen::read_log(a.log);
   print_log(log);
   hc::RecognitionRunOptions o;
@@ -259,18 +261,18 @@ toml::table run_json(const hc::CarmenLocalization& r, const Errors& e, const Err
 }
 
 void write_localization_csv(const std::string& path, const hc::CarmenLocalization& cl, const hc::CarmenLocalization& dr) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write " + path);
+  std::ostringstream f;
   f << "mode,scan,distance_m,trans_err_in,heading_err_deg,revisit,translation_scale\n";  // heading: estimate - truth
   for (const auto* r : {&cl, &dr})
     for (const hc::ScanSample& s : r->samples)
       f << (r == &cl ? "cl" : "dead_reckoning") << ',' << s.scan << ',' << s.distance_m << ','
         << s.trans_err_m * kInchesPerMetre << ',' << s.heading_err_deg << ',' << s.revisit << ',' << s.scale << '\n';
-  if (!f) throw std::runtime_error("error writing " + path);
+  host::write_text(path, f.str());
   std::cout << "wrote " << path << '\n';
 }
 
 void run_localize(const CarmenArgs& a) {
+  check_files({{"--log", a.log}}, {{"--json", a.json}, {"--csv", a.csv}});
   const hal::carmen::CarmenLog log = hal::carmen::read_log(a.log);
   print_log(log);
   hc::LocalizationRunOptions o;
@@ -306,7 +308,7 @@ void add_noise_options(CLI::App* cmd, CarmenArgs& a) {
   cmd->add_option("--odometry-noise", a.noise,
                   "Odometry error profile (docs/carmen.md): none, nomad (the simulator's Nomad 200), rough (twice nomad)")
       ->capture_default_str()->check(CLI::IsMember(hal::carmen::odometry_noise_profiles()));
-  cmd->add_option("--seed", a.seed, "Seed of the odometry noise")->capture_default_str();
+  cmd->add_option("--seed", a.seed, "Seed of the odometry noise")->capture_default_str()->check(seed_number());
 }
 
 }  // namespace
@@ -320,7 +322,7 @@ void add_carmen_command(CLI::App& app) {
       "map", "Fuse every scan at its corrected pose into one evidence grid; export it as map_server PGM + YAML");
   add_log_option(map, *a);
   map->add_option("--out", a->out, "YAML file to write (the PGM goes beside it)")->required();
-  map->add_option("--resolution", a->resolution_m, "Cell size, m")->capture_default_str()->check(CLI::Range(0.01, 2.0));
+  map->add_option("--resolution", a->resolution_m, "Cell size, m")->capture_default_str()->check(finite_in(0.01, 2.0));
   map->callback([a] { run_map(*a); });
 
   CLI::App* rec = carmen->add_subcommand(
@@ -329,9 +331,9 @@ void add_carmen_command(CLI::App& app) {
       "pass within 0.5 m of a place; correct: right place, within 6 in and 3 deg of the corrected pose");
   add_log_option(rec, *a);
   rec->add_option("--place-spacing", a->place_spacing_m, "A place every this many metres of new ground")
-      ->capture_default_str()->check(CLI::Range(0.7, 100.0));
+      ->capture_default_str()->check(finite_in(0.7, 100.0));
   rec->add_option("--window", a->window_m, "Each grid from the scans within half this travel either side, m")
-      ->capture_default_str()->check(CLI::Range(0.0, 50.0));
+      ->capture_default_str()->check(finite_in(0.0, 50.0));
   rec->add_option("--corridor-profile", a->profile,
                   "An answer whose position slides along a corridor is ambiguous (docs/carmen.md)")
       ->capture_default_str()->check(CLI::IsMember({"on", "off"}));

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "hal/io/config_error.hpp"
+#include "hal/io/input_file.hpp"
 
 namespace magellan::hal::carmen {
 
@@ -161,6 +162,7 @@ struct LogReader::Gz {
 };
 
 LogReader::LogReader(const std::string& path) : path_(path), gz_(std::make_unique<Gz>()) {
+  io::require_input_file(path, io::kMaxCarmenLogBytes, "CARMEN log");
   gz_->file = gzopen(path.c_str(), "rb");
   if (!gz_->file) throw ConfigError(path, 0, "cannot open the log");
 }
@@ -198,6 +200,9 @@ bool LogReader::read_line(std::string* text) {
     }
     text->append(b, e);
     g.pos = g.end;
+    if (text->size() > io::kMaxCarmenLineBytes)
+      throw ConfigError(path_, line_ + 1, "a line longer than " + io::byte_size(io::kMaxCarmenLineBytes) +
+                                              ": not a CARMEN log");
   }
   // What follows the last newline is a line cut short: not read.
   if (!text->empty()) truncated_ = true;

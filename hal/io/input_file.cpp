@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 
 namespace magellan::hal::io {
@@ -46,8 +47,10 @@ std::string byte_size(std::uint64_t bytes) {
   return s;
 }
 
-std::string read_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
-  const std::string name(what);
+namespace {
+
+// Opens path for reading and refuses what is not a regular file of at most max_bytes.
+Fd open_input(const std::string& path, std::uint64_t max_bytes, const std::string& name, std::uint64_t* size) {
   // O_NONBLOCK: opening a FIFO must not wait for a writer before fstat can refuse it.
   Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
   if (f.fd < 0) throw InputFileError(path, "cannot open the " + name + ": " + std::strerror(errno));
@@ -57,10 +60,24 @@ std::string read_input_file(const std::string& path, std::uint64_t max_bytes, st
   if (!S_ISREG(st.st_mode))
     throw InputFileError(path, std::string("is ") + kind_of(st.st_mode) + ", not a " + name +
                                    "; only regular files are read");
-  const auto size = static_cast<std::uint64_t>(st.st_size);
-  if (size > max_bytes)
-    throw InputFileError(path, "is " + byte_size(size) + "; a " + name + " may be at most " +
+  *size = static_cast<std::uint64_t>(st.st_size);
+  if (*size > max_bytes)
+    throw InputFileError(path, "is " + byte_size(*size) + "; a " + name + " may be at most " +
                                    byte_size(max_bytes));
+  return Fd{std::exchange(f.fd, -1)};
+}
+
+}  // namespace
+
+void require_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
+  std::uint64_t size = 0;
+  open_input(path, max_bytes, std::string(what), &size);
+}
+
+std::string read_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
+  std::uint64_t size = 0;
+  const std::string name(what);
+  const Fd f = open_input(path, max_bytes, name, &size);
   std::string text(size, '\0');
   std::size_t got = 0;
   while (got < text.size()) {

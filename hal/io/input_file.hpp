@@ -29,6 +29,15 @@ inline constexpr std::uint64_t kMaxMapYamlBytes = 64 * 1024;
 // A PGM image: an 8-bit image at the 16,384-pixel side limit, with room for its header.
 inline constexpr std::uint64_t kMaxPgmBytes = 16384ull * 16384ull + 64 * 1024;
 
+// A CARMEN laser log, gzip or plain: the public logs are well under 100 MiB.
+inline constexpr std::uint64_t kMaxCarmenLogBytes = 1024 * kMiB;
+// A line of a CARMEN log: a 1081-beam scan is about 10 KiB.
+inline constexpr std::uint64_t kMaxCarmenLineBytes = 1 * kMiB;
+
+// Throws InputFileError naming the file, as read_input_file does, when path cannot be
+// opened, is not a regular file or is larger than max_bytes: for readers that stream a file.
+void require_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what);
+
 // The whole file at path. Throws InputFileError naming the file when it cannot be opened, is
 // not a regular file, or is larger than max_bytes; `what` names it in the
 // message ("world file", "floor plan image").

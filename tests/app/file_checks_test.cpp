@@ -67,6 +67,13 @@ TEST_CASE("an output that is one of the inputs is refused before any work", "[in
     expect_refused({"sim", "--world", w, "--seconds", "1", "--json", w}, w, same);
     expect_refused({"teach", "--world", w, "--db", w}, w, same);
   }
+  SECTION("carmen map --out, recognize and localize --json and --csv onto --log") {
+    const std::string log = f.file("scans.log");
+    write_file(log, file_text(std::string(MAGELLAN_SOURCE_DIR) + "/tests/data/carmen/flaser.log"));
+    expect_refused({"carmen", "map", "--log", log, "--out", log}, log, same);
+    expect_refused({"carmen", "recognize", "--log", log, "--json", log}, log, same);
+    expect_refused({"carmen", "localize", "--log", log, "--csv", f.file("./scans.log")}, log, same);
+  }
   SECTION("two outputs onto one file") {
     const std::string out = f.file("out.txt");
     write_file(out, "keep");

@@ -1,6 +1,7 @@
 // The CARMEN log reader: good lines of every kind it reads, every malformed case with its
 // file:line message, a log cut mid-line, and gzip (whole, cut short, corrupt).
 #include <catch2/catch.hpp>
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include <fstream>
@@ -202,5 +203,18 @@ TEST_CASE("carmen reader: a corrupt gzip stream and a missing file are errors", 
   LogReader bad(dir.file("bad.log.gz"));
   Record r;
   CHECK_THROWS_WITH([&] { while (bad.next(&r)) {} }(), Catch::Contains("cannot read the log"));
-  CHECK_THROWS_WITH(LogReader(dir.file("missing.log")), Catch::Contains("cannot open the log"));
+  CHECK_THROWS_WITH(LogReader(dir.file("missing.log")), Catch::Contains("cannot open the CARMEN log"));
+}
+
+TEST_CASE("carmen reader: only a regular file is read, and a line of a megabyte is no log line", "[unit]") {
+  const test::TempDir dir;
+  CHECK_THROWS_WITH(LogReader("/dev/zero"), Catch::Contains("is a character device, not a CARMEN log"));
+  CHECK_THROWS_WITH(LogReader(dir.file("")), Catch::Contains("is a directory"));
+  REQUIRE(::mkfifo(dir.file("pipe.log").c_str(), 0600) == 0);
+  CHECK_THROWS_WITH(LogReader(dir.file("pipe.log")), Catch::Contains("is a FIFO"));
+  std::ofstream(dir.file("long.log")) << "ODOM 1 2 3 0 0 0 1 pippo 0\n" << std::string(2 * 1024 * 1024, 'x');
+  LogReader long_line(dir.file("long.log"));
+  Record r;
+  CHECK(long_line.next(&r));
+  CHECK_THROWS_WITH(long_line.next(&r), dir.file("long.log") + ":2: a line longer than 1 MiB: not a CARMEN log");
 }
