@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "host/report.hpp"
 #include "host/sim/experiment.hpp"
@@ -138,6 +139,8 @@ void write_csv(const std::string& path, const ExperimentResult& r) {
 }
 
 void run(ExperimentArgs& a) {
+  check_files({{"--world", world_file(a.o.world)}},
+              {{"--db", a.o.db, true}, {"--json", a.json}, {"--csv", a.csv}});
   a.o.people = a.people != "off";
   a.o.task_limit = a.tasks == "all" ? 0 : std::stoi(a.tasks);
   if (a.o.task_limit < 0 || a.o.repeat < 1) throw std::runtime_error("--tasks and --repeat must be positive");
@@ -167,11 +170,15 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--tasks", args->tasks, "all, or the first N tasks")->capture_default_str();
   cmd->add_option("--layout", args->o.layout, "Furniture layout applied after teaching (e.g. rearranged)");
   cmd->add_option("--block", args->o.block, "Door closed after teaching");
-  cmd->add_option("--reopen-after", args->o.reopen_after, "Open the blocked door again after this many tasks");
-  cmd->add_option("--kidnap-at", args->o.kidnap_at_s, "Seconds into each task at which the robot is carried to another room");
-  cmd->add_option("--repeat", args->o.repeat, "Run the task list this many times")->capture_default_str();
+  cmd->add_option("--reopen-after", args->o.reopen_after, "Open the blocked door again after this many tasks")
+      ->check(CLI::Range(0, 1000000));
+  cmd->add_option("--kidnap-at", args->o.kidnap_at_s, "Seconds into each task at which the robot is carried to another room")
+      ->check(finite_in(0.0, 1e6));
+  cmd->add_option("--repeat", args->o.repeat, "Run the task list this many times")
+      ->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--people", args->people, "People walking: on or off")->check(CLI::IsMember({"on", "off"}))->capture_default_str();
-  cmd->add_option("--seed", args->o.seed, "Seed of the simulator and of the start poses")->capture_default_str();
+  cmd->add_option("--seed", args->o.seed, "Seed of the simulator and of the start poses")
+      ->capture_default_str()->check(seed_number());
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
   cmd->add_option("--csv", args->csv, "Write one row per task as CSV to this file");
   cmd->callback([args] { run(*args); });

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "host/report.hpp"
 #include "host/sim/experiment.hpp"
@@ -19,6 +20,7 @@ struct NavigateArgs {
 };
 
 void run(NavigateArgs& a) {
+  check_files({{"--world", world_file(a.o.world)}}, {{"--db", a.o.db, true}, {"--json", a.json}});
   const host::sim::ExperimentResult r = host::sim::run_experiment(
       a.o, [](int, const controller::core::Event&, const std::string& text) {
         if (!text.empty()) std::cout << text << '\n';
@@ -50,8 +52,9 @@ void add_navigate_command(CLI::App& app) {
   cmd->add_option("--db", args->o.db, "Database holding the taught map (taught into it when it has none)")->required();
   cmd->add_option("--to", args->o.trip_to, "The place to go to")->required();
   cmd->add_option("--from", args->o.trip_from, "The place the robot is put down near (default: the world's start pose)");
-  cmd->add_option("--seed", args->o.seed, "Seed of the simulator")->capture_default_str();
-  cmd->add_option("--kidnap-at", args->o.kidnap_at_s, "Seconds into the trip at which the robot is carried to another room");
+  cmd->add_option("--seed", args->o.seed, "Seed of the simulator")->capture_default_str()->check(seed_number());
+  cmd->add_option("--kidnap-at", args->o.kidnap_at_s, "Seconds into the trip at which the robot is carried to another room")
+      ->check(finite_in(0.0, 1e6));
   cmd->add_option("--json", args->json, "Also write the trip's figures as JSON to this file");
   cmd->callback([args] { run(*args); });
 }

@@ -176,9 +176,20 @@ void Database::open_read_only(const DatabaseOptions& options) {
          (tables == 0 ? std::string("no tables") : std::to_string(tables) + " tables of another program") +
          ")");
   }
-  if (version < latest_schema_version())
-    fail("has schema version " + std::to_string(version) + ", older than this program's " +
-         std::to_string(latest_schema_version()) + "; open it for writing once to upgrade it");
+  if (version < latest_schema_version()) {
+    // An older file is upgraded where it can be written (the migrations run in one
+    // transaction, as a writer's open would), then read at the new version.
+    if (!folder_writable(path_) || ::access(path_.c_str(), W_OK) != 0)
+      fail("has schema version " + std::to_string(version) + ", older than this program's " +
+           std::to_string(latest_schema_version()) +
+           ", and cannot be upgraded here (the file or its folder is read-only); copy it where it "
+           "can be written and run any magellan command on it once");
+    db_.reset();
+    { Database upgrade(path_, OpenMode::kReadWrite, options); }
+    open_read_only(options);
+    opened_version_ = version;
+    return;
+  }
   verify(options);
   guarded("cannot set up the connection", [&] { db_->exec("PRAGMA foreign_keys = ON"); });
 }

@@ -74,6 +74,11 @@ TEST_CASE("an output that is one of the inputs is refused before any work", "[in
     expect_refused({"carmen", "recognize", "--log", log, "--json", log}, log, same);
     expect_refused({"carmen", "localize", "--log", log, "--csv", f.file("./scans.log")}, log, same);
   }
+  SECTION("experiment and navigate --json and --csv onto --db or --world") {
+    expect_refused({"experiment", "--world", w, "--db", db, "--json", db}, db, same);
+    expect_refused({"experiment", "--world", w, "--db", db, "--csv", w}, w, same);
+    expect_refused({"navigate", "--world", w, "--db", db, "--to", "bench", "--json", db}, db, same);
+  }
   SECTION("two outputs onto one file") {
     const std::string out = f.file("out.txt");
     write_file(out, "keep");

@@ -107,6 +107,21 @@ void write_version_1(const std::string& path) {
   tx.commit();
 }
 
+TEST_CASE("a reader of an older file upgrades it where it can be written, then reads it", "[unit]") {
+  test::TempDir dir;
+  const std::string path = dir.file("v1.db");
+  write_version_1(path);
+  {
+    Database db(path, OpenMode::kReadOnly);
+    CHECK(db.opened_version() == 1);
+    CHECK(pragma(db, "user_version") == latest_schema_version());
+    const auto desk = MapStore(db).read_place("desk");
+    REQUIRE(desk);
+    CHECK(desk->pose_in_room == hal::Pose2{1.5, -2.0, 0.5});
+  }
+  CHECK(check_database(path).ok());
+}
+
 TEST_CASE("a version 1 database with a map is upgraded to version 4 with its rows checksummed",
           "[unit]") {
   test::TempDir dir;
