@@ -278,6 +278,13 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
   emit(0, Severity::kInfo, PoseCorrected{before, after, std::hypot(after.x - before.x, after.y - before.y), r});
 }
 
+void Controller::judge_scan(const hal::SensorFrame& frame) {
+  // A navigation's sweep and recognition: the laser still judged at the pose (a robot
+  // carried off while it stood).
+  if (navigating() && snap_.active_room.valid() && map_.room(snap_.active_room).mapped)
+    scan_agreement_.add(frame, odometry_.state().pose, map_.room(snap_.active_room).grid);
+}
+
 void Controller::learn_translation_scale(const hal::Pose2& before, const hal::Pose2& after) {
   const localization::LocalizerOptions& lo = opt_.localization;
   const double travelled = odometry_.state().distance_m - last_correction_.distance;
@@ -315,8 +322,10 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   motion::Velocities v;
   if (snap_.activity == Activity::kSweeping) {
     step_sweep(frame, &v);
+    judge_scan(frame);
   } else if (snap_.activity == Activity::kRecognizing) {
     step_recognition(out);
+    judge_scan(frame);
   } else if (snap_.activity == Activity::kStretch) {
     // The base keeps to its goal, if it has one; localization waits as it does for a sweep.
     step_motion(frame, &v);

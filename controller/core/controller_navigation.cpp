@@ -216,6 +216,12 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     }
     if (!recognized(r)) return nav_hypothesis_arrival(r, out);
   }
+  if (recognized(r) && nav_.with_prior && nav_scan_lost()) {
+    // The sweep's laser disagreed with the room at the pose: the prior (and so the answer
+    // it chose) is not to be trusted.
+    nav_link_failed(LinkFailure::kLost, false);
+    return nav_lost(LostReason::kScanDisagreement);
+  }
   if (recognized(r) && r.place == nav_.target) {
     const int n = network_.record(map_, nav_.link, true, snap_.timestamp_us, changes_.data(),
                                   static_cast<int>(changes_.size()));
@@ -271,7 +277,7 @@ hal::Pose2 Controller::nav_pinned_pose(const recognition::RecognitionResult& r) 
 }
 
 void Controller::nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
-  if (recognized(r)) {
+  if (recognized(r) && !(nav_.with_prior && nav_scan_lost())) {
     nav_adopt(r.place, r.room, nav_pinned_pose(r), out, !nav_.with_prior, r.resolved_by_prior);
     return nav_plan();
   }

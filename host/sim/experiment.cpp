@@ -37,6 +37,9 @@ int ExperimentResult::collisions() const {
 namespace {
 
 constexpr double kDeg = 180.0 / 3.14159265358979323846;
+// A task arrived when the robot ends within this of the goal place's centre (the recognition
+// window: a place is recognized within 0.6 m of it).
+constexpr double kArrivalRadius_m = 0.6;
 
 std::string name_of(const core::Controller& ctl, controller::base::PlaceId p) {
   return p.valid() ? std::string(ctl.map().place(p).name.view()) : std::string("-");
@@ -307,7 +310,14 @@ void run_task(Run& r, TaskRecord& t, ContactWatch& contacts) {
   t.path_m = r.sim.stats().distance_m - dist0;
   t.sim_s = static_cast<double>(r.sim.now_us() - t0) * 1e-6;
   t.path_ratio = t.shortest_m > 0 ? t.path_m / t.shortest_m : -1.0;
-  t.arrival_offset_in = (r.sim.truth().pose.translation() - to->pose.translation()).norm() * kInchesPerMetre;
+  const double offset_m = (r.sim.truth().pose.translation() - to->pose.translation()).norm();
+  t.arrival_offset_in = offset_m * kInchesPerMetre;
+  // Judged by the truth: an arrival the controller confirmed but more than a recognition
+  // window from the goal's centre (a robot carried off while it confirmed) is no success.
+  if (t.succeeded && offset_m > kArrivalRadius_m) {
+    t.succeeded = false;
+    t.outcome = "arrived elsewhere";
+  }
 }
 
 std::vector<TaskRecord> task_list(const ExperimentOptions& o, const hal::sim::World& w) {
