@@ -30,7 +30,10 @@ std::optional<bool> ends(CT c, ET e) {
     case CT::kSetRoom: if (e == ET::kRoomChanged) return true; break;
     case CT::kSetRoomTransform: if (e == ET::kRoomTransformSet) return true; break;
     case CT::kAddLink: if (e == ET::kLinkAdded) return true; break;
-    case CT::kStop: break;
+    case CT::kNavigateTo:  // NavigationFinished: answer()
+    case CT::kStop:
+    case CT::kCancelNavigation:
+    case CT::kRecognizeNow: break;
   }
   return std::nullopt;
 }
@@ -45,8 +48,17 @@ cc::Command CommandBook::issue(cc::Command c) {
 }
 
 void CommandBook::answer(const cc::Event& e) {
+  // A navigation ends with NavigationFinished, which carries the id of the command that ended
+  // it (a CancelNavigation's, or a later NavigateTo's): it ends every navigation pending.
+  if (const auto* f = e.get<cc::NavigationFinished>())
+    for (auto& [id, entry] : entries_)
+      if (entry.type == CT::kNavigateTo && entry.state == CommandState::kPending) {
+        entry.state = f->outcome == cc::NavOutcome::kArrived ? CommandState::kDone : CommandState::kFailed;
+        entry.outcome = std::string("NavigationFinished: ") + to_string(f->outcome);
+      }
   const auto it = entries_.find(e.command_id);
   if (it == entries_.end() || it->second.state != CommandState::kPending) return;
+  if (e.type() != ET::kCommandRejected) it->second.answered = true;
   const std::optional<bool> ok = ends(it->second.type, e.type());
   if (!ok) return;
   it->second.state = *ok ? CommandState::kDone : CommandState::kFailed;
@@ -58,7 +70,9 @@ void CommandBook::answer(const cc::Event& e) {
 
 void CommandBook::after_tick() {
   for (auto& [id, entry] : entries_)
-    if (entry.state == CommandState::kPending && entry.type == CT::kStop) entry.state = CommandState::kDone;
+    if (entry.state == CommandState::kPending &&
+        (entry.type == CT::kStop || entry.type == CT::kCancelNavigation || entry.type == CT::kRecognizeNow))
+      entry.state = CommandState::kDone;
 }
 
 void CommandBook::drop_pending(const std::string& why, bool activities_only) {
@@ -70,6 +84,11 @@ void CommandBook::drop_pending(const std::string& why, bool activities_only) {
       entry.state = CommandState::kFailed;
       entry.outcome = why;
     }
+}
+
+bool CommandBook::started(std::uint32_t id) const {
+  const auto it = entries_.find(id);
+  return it != entries_.end() && (it->second.answered || it->second.state != CommandState::kPending);
 }
 
 CommandState CommandBook::state(std::uint32_t id) const {

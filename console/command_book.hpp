@@ -1,7 +1,8 @@
 // Which commands the console submitted and how each was answered, so an action (a button, a
 // script line) can wait for its outcome: each command type ends with its own event
-// (GoalReached or GoalFailed for GoToPose, PlaceTaught or SweepFailed for TeachPlace, ...),
-// and any command can be refused (CommandRejected).
+// (GoalReached or GoalFailed for GoToPose, PlaceTaught or SweepFailed for TeachPlace,
+// NavigationFinished for NavigateTo, ...), and any command can be refused (CommandRejected).
+// Stop, CancelNavigation and RecognizeNow end with the tick that handled them.
 #pragma once
 
 #include <cstdint>
@@ -26,6 +27,8 @@ class CommandBook {
   void drop_pending(const std::string& why, bool activities_only);
 
   CommandState state(std::uint32_t id) const;
+  // True once the controller took it up: an event other than a refusal answered it, or it ended.
+  bool started(std::uint32_t id) const;
   // Why it failed, or what ended it.
   std::string outcome(std::uint32_t id) const;
 
@@ -34,6 +37,7 @@ class CommandBook {
     controller::core::CommandType type;
     CommandState state = CommandState::kPending;
     std::string outcome;
+    bool answered = false;  // an event (not a refusal) carried its id
   };
   std::uint32_t next_id_ = 1;
   std::map<std::uint32_t, Entry> entries_;  // the last kKept commands

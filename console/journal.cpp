@@ -18,6 +18,11 @@ std::string place_name(const cm::WorldMap& map, cm::PlaceId p) {
   return p.valid() && p.value < map.place_count() ? std::string(map.place(p).name.view()) : "-";
 }
 
+std::string link_name(const cm::WorldMap& map, cm::LinkId l) {
+  if (!l.valid() || l.value >= map.link_count()) return "-";
+  return place_name(map, map.link(l).from) + " -> " + place_name(map, map.link(l).to);
+}
+
 std::string pose(const hal::Pose2& p) {
   return format("(%.2f, %.2f) m %.1f deg", p.x, p.y, hal::rad_to_deg(p.theta));
 }
@@ -92,7 +97,61 @@ struct Describe {
     return format("link %s -> %s, confidence %.2f", place_name(map, m.from).c_str(),
                   place_name(map, m.to).c_str(), m.confidence);
   }
+  // Navigation.
+  std::string operator()(const cc::NavigationStarted& m) const {
+    return "navigation to " + place_name(map, m.goal) + " started";
+  }
+  std::string operator()(const cc::PhaseChanged& m) const { return std::string("executive: ") + to_string(m.phase); }
+  std::string operator()(const cc::Localized& m) const {
+    std::string text = "localized at " + place_name(map, m.place) + (m.global ? " (global)" : " (with the pose prior)");
+    if (m.resolved) text += ", resolved by a short move";
+    if (m.hypothesis) text += ", a hypothesis among look-alikes";
+    return text;
+  }
+  std::string operator()(const cc::RoutePlanned& m) const {
+    std::string text = "route from " + place_name(map, m.from) + " to " + place_name(map, m.goal) + ":";
+    for (int i = 0; i < m.route.count; ++i) text += " " + link_name(map, m.route.links[i]);
+    text += format(", cost %.2f", m.route.cost);
+    if (m.replans > 0) text += format(" (re-plan %d)", m.replans);
+    return text;
+  }
+  std::string operator()(const cc::LinkStarted& m) const {
+    return format("traversing %s (confidence %.2f, time limit %.0f s)", link_name(map, m.link).c_str(),
+                  m.confidence, m.time_limit_s);
+  }
+  std::string operator()(const cc::LinkTraversed& m) const {
+    if (m.success)
+      return format("arrived over %s: %.1f m in %.0f s", link_name(map, m.link).c_str(), m.distance_m, m.seconds);
+    return format("%s failed: %s after %.1f m, %.0f s", link_name(map, m.link).c_str(), to_string(m.failure),
+                  m.distance_m, m.seconds);
+  }
+  std::string operator()(const cc::LinkConfidenceChanged& m) const {
+    return format("link %s -> %s learned: confidence %.3f -> %.3f (%s)", place_name(map, m.from).c_str(),
+                  place_name(map, m.to).c_str(), m.before, m.after, controller::navigation::to_string(m.reason));
+  }
+  std::string operator()(const cc::LostDetected& m) const {
+    return std::string("lost (") + to_string(m.reason) + "): recognizing again";
+  }
+  std::string operator()(const cc::NavigationFinished& m) const {
+    return format("navigation to %s: %s, %d links, %d failures, %d re-plans", place_name(map, m.goal).c_str(),
+                  to_string(m.outcome), m.links, m.failures, m.replans);
+  }
 };
+
+bool about_navigation(const cc::Event& e) {
+  switch (e.type()) {
+    case cc::EventType::kNavigationStarted:
+    case cc::EventType::kPhaseChanged:
+    case cc::EventType::kLocalized:
+    case cc::EventType::kRoutePlanned:
+    case cc::EventType::kLinkStarted:
+    case cc::EventType::kLinkTraversed:
+    case cc::EventType::kLinkConfidenceChanged:
+    case cc::EventType::kLostDetected:
+    case cc::EventType::kNavigationFinished: return true;
+    default: return false;
+  }
+}
 
 }  // namespace
 
@@ -110,10 +169,42 @@ void Journal::note(cc::Severity s, std::uint64_t tick, double time_s, std::strin
   add({tick, time_s, s, "console", std::move(text)});
 }
 
+void Journal::forget_map_results() {
+  recognition_.reset();
+  navigation_.reset();
+  navigation_log_.clear();
+}
+
+void Journal::record_navigation(const cc::Event& e, const cc::Controller& ctl, std::uint64_t tick) {
+  navigation_log_.push_back(entries_.back());
+  if (navigation_log_.size() > kMaxNavigationEntries) navigation_log_.pop_front();
+  const auto& map = ctl.map();
+  if (const auto* s = e.get<cc::NavigationStarted>()) {
+    navigation_.emplace();
+    navigation_->goal = place_name(map, s->goal);
+    navigation_->started_tick = tick;
+    return;
+  }
+  if (!navigation_) return;
+  NavigationRecord& n = *navigation_;
+  if (const auto* r = e.get<cc::RoutePlanned>()) {
+    n.plan.assign(r->route.links, r->route.links + r->route.count);
+    n.plan_cost = r->route.cost;
+    n.replans = r->replans;
+  } else if (const auto* t = e.get<cc::LinkTraversed>()) {
+    (t->success ? n.links_done : n.failures) += 1;
+  } else if (const auto* f = e.get<cc::NavigationFinished>()) {
+    n.outcome = to_string(f->outcome);
+    n.arrived = f->outcome == cc::NavOutcome::kArrived;
+    n.finished_tick = tick;
+  }
+}
+
 void Journal::record(const cc::Event& e, const cc::Controller& ctl, std::uint64_t tick, double job_seconds,
                      std::optional<hal::Pose2> truth_in_answer_room) {
   add({tick, static_cast<double>(e.timestamp_us) * 1e-6, e.severity, to_string(e.type()),
        describe(e, ctl.map())});
+  if (about_navigation(e)) record_navigation(e, ctl, tick);
   if (const auto* r = e.get<cc::Recognized>()) {
     const auto ranking = ctl.recognizer().ranking();
     recognition_.emplace(RecognitionRecord{tick, *r, {ranking.begin(), ranking.end()},

@@ -49,6 +49,12 @@ class Operator {
                              bool both_ways) = 0;
   // Sweep and recognize over 360 deg; with apply, a recognized answer becomes the pose.
   virtual std::uint32_t recognize(bool apply) = 0;
+  // Navigation over the place network (NavigateTo): the robot recognizes where it stands,
+  // plans and traverses link by link; the action ends with NavigationFinished.
+  virtual std::uint32_t navigate(const std::string& place) = 0;
+  virtual std::uint32_t cancel_navigation() = 0;
+  // Stop, recognize globally and go on from the answer (RecognizeNow).
+  virtual std::uint32_t recognize_now() = 0;
   // Removed from the database, then the controller reloads the map with the pose it had.
   // False (and the journal says why) when the robot is busy or the file has no such thing.
   virtual bool delete_place(const std::string& name) = 0;

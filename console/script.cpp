@@ -48,7 +48,7 @@ Action show(const Parser& p, const Args& a, bool open) {
   p.count(a, 1, 1, open ? "open WINDOW|all" : "close WINDOW|all");
   if (a[1] == "all") return Show{std::nullopt, open};
   const auto w = window_named(a[1]);
-  if (!w) p.fail("no window '" + a[1] + "' (world, room-grid, places, match, network, teach, simulation, events, all)");
+  if (!w) p.fail("no window '" + a[1] + "' (world, room-grid, places, match, network, teach, navigate, simulation, events, all)");
   return Show{w, open};
 }
 Action read_open(const Parser& p, const Args& a) { return show(p, a, true); }
@@ -117,6 +117,18 @@ Action read_select(const Parser& p, const Args& a) {
   p.count(a, 1, 1, "select PLACE");
   return Select{a[1]};
 }
+Action read_navigate(const Parser& p, const Args& a) {
+  if (a.size() < 2 || a.size() > 3 || (a.size() == 3 && a[2] != "nowait")) p.fail("usage: navigate PLACE [nowait]");
+  return Navigate{a[1], a.size() == 2};
+}
+Action read_wait_arrival(const Parser& p, const Args& a) {
+  p.count(a, 0, 0, "wait-arrival");
+  return WaitArrival{};
+}
+Action read_cancel(const Parser& p, const Args& a) {
+  p.count(a, 0, 0, "cancel");
+  return Cancel{};
+}
 Action read_quit(const Parser& p, const Args& a) {
   p.count(a, 0, 0, "quit");
   return Quit{};
@@ -129,6 +141,7 @@ const std::map<std::string, Build>& verbs() {
       {"link", read_link},     {"delete", read_remove},       {"recognize", read_recognize},
       {"kidnap", read_kidnap}, {"door", read_door},           {"layout", read_layout},
       {"people", read_people}, {"select", read_select},       {"quit", read_quit},
+      {"navigate", read_navigate}, {"wait-arrival", read_wait_arrival}, {"cancel", read_cancel},
   };
   return table;
 }
@@ -137,7 +150,8 @@ const std::map<std::string, Build>& verbs() {
 bool waits(const Action& a) {
   return std::holds_alternative<Wait>(a) || std::holds_alternative<Drive>(a) || std::holds_alternative<Teach>(a) ||
          std::holds_alternative<Viewpoint>(a) || std::holds_alternative<Link>(a) ||
-         std::holds_alternative<Recognize>(a);
+         std::holds_alternative<Recognize>(a) || std::holds_alternative<Navigate>(a) ||
+         std::holds_alternative<WaitArrival>(a) || std::holds_alternative<Cancel>(a);
 }
 
 }  // namespace

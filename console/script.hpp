@@ -35,9 +35,14 @@ struct Door { std::string name; bool closed = false; };
 struct Layout { std::string name; };  // empty: as built
 struct People { bool on = true; };
 struct Select { std::string place; };
+// Navigation: to PLACE, waiting for the arrival (or, with nowait, only until the executive took
+// the command up); waiting for the last navigation to arrive; cancelling it.
+struct Navigate { std::string place; bool wait = true; };
+struct WaitArrival {};
+struct Cancel {};
 struct Quit {};
 using Action = std::variant<Show, SetRate, Wait, Drive, Teach, Viewpoint, Link, DeletePlace, DeleteLink,
-                            Recognize, Kidnap, Door, Layout, People, Select, Quit>;
+                            Recognize, Kidnap, Door, Layout, People, Select, Navigate, WaitArrival, Cancel, Quit>;
 }  // namespace script
 
 struct ScriptLine {
@@ -92,6 +97,8 @@ class ScriptRunner {
   std::size_t next_ = 0;
   bool waiting_ = false;
   std::uint32_t wait_id_ = 0;          // the command the line waits for (0: ticks only)
+  bool wait_started_only_ = false;     // ... only until the controller took it up
+  std::uint32_t navigation_id_ = 0;    // the last `navigate` line's command
   std::uint64_t wait_until_tick_ = 0;  // `wait N`: the tick count to reach
   std::uint64_t give_up_tick_ = 0;
   std::string error_;

@@ -39,6 +39,7 @@ void ScriptRunner::pump(Session& s) {
 
 bool ScriptRunner::finished(Session& s) {
   if (wait_id_ == 0) return s.ticks() >= wait_until_tick_;
+  if (wait_started_only_ && s.started(wait_id_) && s.state(wait_id_) != CommandState::kFailed) return true;
   switch (s.state(wait_id_)) {
     case CommandState::kDone: return true;
     case CommandState::kPending:
@@ -54,6 +55,7 @@ bool ScriptRunner::finished(Session& s) {
 bool ScriptRunner::start(const ScriptLine& l, Session& s) {
   using namespace script;
   wait_id_ = 0;
+  wait_started_only_ = false;
   // An action on the robot waits for its command; 0 means the session refused it (and noted
   // why in the journal).
   const auto command = [&](std::uint32_t id) {
@@ -86,6 +88,20 @@ bool ScriptRunner::start(const ScriptLine& l, Session& s) {
           [&](const Layout& a) { return done(s.apply_layout(a.name), "layout"); },
           [&](const People& a) { s.set_people(a.on); return false; },
           [&](const Select& a) { ui_.select_place(a.place); return false; },
+          [&](const Navigate& a) {
+            wait_started_only_ = !a.wait;
+            const bool waits = command(s.navigate(a.place));
+            navigation_id_ = wait_id_;
+            return waits;
+          },
+          [&](const WaitArrival&) {
+            if (navigation_id_ == 0) {
+              fail("no navigation to wait for: `navigate PLACE nowait` first");
+              return false;
+            }
+            return command(navigation_id_);
+          },
+          [&](const Cancel&) { return command(s.cancel_navigation()); },
           [&](const Quit&) { ui_.quit(); return false; },
       },
       l.action);

@@ -113,7 +113,8 @@ View Session::view() const {
 
 bool Session::busy() const {
   const cc::Snapshot& s = ctl_->snapshot();
-  return s.activity != cc::Activity::kIdle || s.motion != controller::motion::MotionMode::kIdle;
+  return s.activity != cc::Activity::kIdle || s.motion != controller::motion::MotionMode::kIdle ||
+         s.nav_phase != cc::NavPhase::kIdle;
 }
 
 std::string Session::active_room() const {

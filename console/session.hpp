@@ -52,8 +52,9 @@ class Session final : public Operator {
   void frame_took(double ms) { status_.frame_ms = ms; }
 
   CommandState state(std::uint32_t id) const { return book_.state(id); }
+  bool started(std::uint32_t id) const { return book_.started(id); }
   std::string outcome(std::uint32_t id) const { return book_.outcome(id); }
-  // True while the robot sweeps, recognizes or drives.
+  // True while the robot sweeps, recognizes, drives or navigates.
   bool busy() const;
   std::uint64_t ticks() const { return status_.ticks; }
   const hal::sim::World* world() const { return sim_ ? &sim_->world() : nullptr; }
@@ -71,6 +72,9 @@ class Session final : public Operator {
   std::uint32_t link(const std::string& from, const std::string& to, double confidence,
                      bool both_ways) override;
   std::uint32_t recognize(bool apply) override;
+  std::uint32_t navigate(const std::string& place) override;
+  std::uint32_t cancel_navigation() override;
+  std::uint32_t recognize_now() override;
   bool delete_place(const std::string& name) override;
   bool delete_link(const std::string& from, const std::string& to) override;
   void kidnap(const hal::Pose2& world_pose) override;

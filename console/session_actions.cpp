@@ -99,6 +99,18 @@ std::uint32_t Session::recognize(bool apply) {
   return submit(command::recognize(apply));
 }
 
+std::uint32_t Session::navigate(const std::string& place) {
+  if (refuse_when(place.empty(), "pick a destination first")) return 0;
+  const cc::Snapshot& s = ctl_->snapshot();
+  if (refuse_when(s.activity != cc::Activity::kIdle, "the robot is sweeping or recognizing: wait for it"))
+    return 0;
+  return submit(command::navigate_to(place));
+}
+
+std::uint32_t Session::cancel_navigation() { return submit(command::cancel_navigation()); }
+
+std::uint32_t Session::recognize_now() { return submit(command::recognize_now()); }
+
 bool Session::delete_place(const std::string& name) {
   if (refuse_when(!writer_, "inspecting: the database is read only") ||
       refuse_when(busy(), "the robot is busy: stop it before deleting"))

@@ -30,18 +30,27 @@ LinkLog::~LinkLog() = default;
 std::int64_t LinkLog::run_id() const { return impl_->run; }
 int LinkLog::written() const { return impl_->written; }
 
+storage::LinkOutcome link_outcome(controller::navigation::ChangeReason reason) {
+  switch (reason) {
+    case controller::navigation::ChangeReason::kSuccess: return storage::LinkOutcome::kSuccess;
+    case controller::navigation::ChangeReason::kFailure: return storage::LinkOutcome::kFailure;
+    case controller::navigation::ChangeReason::kRecovery: return storage::LinkOutcome::kRecovery;
+  }
+  return storage::LinkOutcome::kRecovery;
+}
+
+void record_confidence_change(storage::Database& db, std::int64_t run, const core::LinkConfidenceChanged& c,
+                              const core::Controller& ctl) {
+  const auto& m = ctl.map();
+  storage::NetworkStore(db).apply_outcome(run, static_cast<std::int64_t>(ctl.snapshot().ticks),
+                                          std::string(m.place(c.from).name.view()),
+                                          std::string(m.place(c.to).name.view()), link_outcome(c.reason), c.after);
+}
+
 void LinkLog::on_event(const core::Event& e, const core::Controller& ctl) {
   const auto* c = e.get<core::LinkConfidenceChanged>();
   if (!c) return;
-  const auto& m = ctl.map();
-  const storage::LinkOutcome outcome = c->reason == controller::navigation::ChangeReason::kSuccess
-                                           ? storage::LinkOutcome::kSuccess
-                                       : c->reason == controller::navigation::ChangeReason::kFailure
-                                           ? storage::LinkOutcome::kFailure
-                                           : storage::LinkOutcome::kRecovery;
-  storage::NetworkStore(impl_->db).apply_outcome(impl_->run, static_cast<std::int64_t>(ctl.snapshot().ticks),
-                                                 std::string(m.place(c->from).name.view()),
-                                                 std::string(m.place(c->to).name.view()), outcome, c->after);
+  record_confidence_change(impl_->db, impl_->run, *c, ctl);
   ++impl_->written;
 }
 

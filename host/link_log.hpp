@@ -9,8 +9,22 @@
 
 #include "controller/core/controller.hpp"
 #include "host/map_database.hpp"
+#include "storage/records.hpp"
+
+namespace magellan::storage {
+class Database;
+}
 
 namespace magellan::host {
+
+// The outcome a LinkConfidenceChanged records in link_events.
+storage::LinkOutcome link_outcome(controller::navigation::ChangeReason reason);
+
+// Writes one LinkConfidenceChanged as a row of link_events of run `run` (and the link's new
+// confidence); the map names its places.
+void record_confidence_change(storage::Database& db, std::int64_t run,
+                              const controller::core::LinkConfidenceChanged& c,
+                              const controller::core::Controller& ctl);
 
 class LinkLog {
  public:

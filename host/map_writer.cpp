@@ -1,5 +1,7 @@
 #include "host/map_writer.hpp"
 
+#include "host/link_log.hpp"
+
 #include "storage/controller_map.hpp"
 #include "storage/database.hpp"
 #include "storage/map_store.hpp"
@@ -15,6 +17,7 @@ struct MapWriter::Impl {
   storage::Database db;
   storage::MapStore maps{db};
   storage::NetworkStore net{db};
+  std::int64_t run = 0;
   explicit Impl(const std::string& path) : db(path, storage::OpenMode::kReadWrite) {}
 
   void write_room(const cm::Room& room) {
@@ -29,7 +32,7 @@ struct MapWriter::Impl {
 
 MapWriter::MapWriter(const std::string& db_path, const RunInfo& run)
     : impl_(std::make_unique<Impl>(db_path)) {
-  storage::RunStore(impl_->db).start_run(
+  impl_->run = storage::RunStore(impl_->db).start_run(
       storage::RunRecord{0, utc_now(), run.world, run.seed, MAGELLAN_VERSION, run.options});
 }
 
@@ -66,6 +69,10 @@ void MapWriter::on_event(const cc::Event& e, const cc::Controller& ctl) {
     w.net.upsert_link({std::string(map.place(link.from).name.view()),
                        std::string(map.place(link.to).name.view()), link.confidence,
                        link.successes, link.failures});
+  } else if (const auto* c = e.get<cc::LinkConfidenceChanged>()) {
+    // What navigation learned: a row of link_events under this run, as `magellan navigate`
+    // writes it.
+    record_confidence_change(w.db, w.run, *c, ctl);
   }
 }
 

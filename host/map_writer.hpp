@@ -1,6 +1,7 @@
 // Keeps a database in step with a map an operator teaches on top of what was loaded (the
 // console): each room grid after the sweep that added to it, each place when it is taught,
-// each room transform and link as the controller reports it, one transaction per event, so
+// each room transform and link as the controller reports it, and each change of a link's
+// confidence navigation learns (a row of link_events), one transaction per event, so
 // what was taught is in the file for `magellan` at once. The controller has no command to
 // forget a place or a link; those removals are written here, and the host then reloads the
 // controller from the file.

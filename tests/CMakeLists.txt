@@ -55,7 +55,8 @@ endif()
 # The console's tests run the program (under a display: xvfb-run in CI) and read what it wrote.
 if(MAGELLAN_CONSOLE)
   magellan_test_area(console PkgConfig::STB)
+  # ... and `magellan navigate` on the database the console wrote.
   target_compile_definitions(test_console PRIVATE
-    MAGELLAN_CONSOLE_PROGRAM="$<TARGET_FILE:magellan-console>")
-  add_dependencies(test_console magellan-console)
+    MAGELLAN_CONSOLE_PROGRAM="$<TARGET_FILE:magellan-console>" MAGELLAN_PROGRAM="$<TARGET_FILE:magellan>")
+  add_dependencies(test_console magellan-console magellan)
 endif()

@@ -9,8 +9,8 @@ namespace magellan::console {
 namespace {
 
 // Default places as fractions of the display below the menu bar: x, y, width, height. Three
-// columns: the world and the network on the left, the grids in the middle, the forms, the
-// places and the log on the right.
+// columns: the world and the network on the left, the grids in the middle, the forms
+// (teaching, navigation, the simulation), the places and the log on the right.
 constexpr float kLayout[kWindowCount][4] = {
     {0.00f, 0.00f, 0.36f, 0.53f},  // World
     {0.36f, 0.00f, 0.32f, 0.53f},  // Room grid
@@ -19,7 +19,7 @@ constexpr float kLayout[kWindowCount][4] = {
     {0.00f, 0.53f, 0.36f, 0.47f},  // Network
     {0.68f, 0.00f, 0.32f, 0.30f},  // Teach
     {0.68f, 0.30f, 0.32f, 0.18f},  // Simulation
-    {0.68f, 0.74f, 0.32f, 0.26f},  // Events
+    {0.68f, 0.83f, 0.32f, 0.17f},  // Events
 };
 // Inspecting a database: no World, Match, Teach or Simulation; the network gets the left half.
 constexpr float kInspectLayout[kWindowCount][4] = {
@@ -28,6 +28,7 @@ constexpr float kInspectLayout[kWindowCount][4] = {
     {0.75f, 0.00f, 0.25f, 0.60f},  // Places
     {0, 0, 0, 0},
     {0.00f, 0.00f, 0.45f, 1.00f},  // Network
+    {0, 0, 0, 0},
     {0, 0, 0, 0},
     {0, 0, 0, 0},
     {0.45f, 0.60f, 0.55f, 0.40f},  // Events
@@ -137,6 +138,7 @@ void Desk::draw(const View& v, Operator& op) {
   if (bool* o = is_open(WindowId::kMatch); *o) match_.draw(o, v, op);
   if (bool* o = is_open(WindowId::kNetwork); *o) network_.draw(o, v, shared_);
   if (bool* o = is_open(WindowId::kTeach); *o) teach_.draw(o, v, op);
+  if (bool* o = is_open(WindowId::kNavigate); *o) navigate_.draw(o, v, op);
   if (bool* o = is_open(WindowId::kSimulation); *o) simulation_.draw(o, v, op, shared_);
   if (bool* o = is_open(WindowId::kEvents); *o) events_.draw(o, v);
   for (const WindowInfo& w : kWindows) remember_rect(w.id);

@@ -1,7 +1,9 @@
 // Network: the places at their poses and the directed links between them, each coloured and
-// labelled by its confidence (red 0, yellow 0.5, green 1); pointing at a link shows its
-// traversal counts and its confidence history as the database records it (link_events).
-// Clicking a place selects it (ringed here and in World, enlarged in Places).
+// labelled by its confidence (red 0, yellow 0.5, green 1) and, once navigation has learned
+// it, its successes and failures; the current plan drawn under its links in cyan, the link
+// being driven brighter; pointing at a link shows its traversal counts and its confidence
+// history as the database records it (link_events). Clicking a place selects it (ringed here
+// and in World, enlarged in Places).
 #include <imgui.h>
 
 #include <algorithm>
@@ -19,6 +21,8 @@ namespace {
 namespace cm = controller::map;
 constexpr ImU32 kPlace = IM_COL32(200, 120, 255, 255);
 constexpr ImU32 kSelected = IM_COL32(255, 255, 255, 255);
+constexpr ImU32 kPlan = IM_COL32(60, 200, 255, 150);
+constexpr ImU32 kDriving = IM_COL32(120, 235, 255, 255);
 constexpr double kSideOffset_m = 0.12;  // the two directions of a pair drawn apart
 
 ImU32 confidence_colour(double c) {
@@ -56,17 +60,39 @@ std::vector<DrawnLink> lay_out(const cm::WorldMap& map, const std::vector<hal::V
   return drawn;
 }
 
+// The plan to highlight: the route of the navigation in progress, and the link it drives.
+struct Plan {
+  std::vector<cm::LinkId> links;
+  cm::LinkId driving;
+  bool has(cm::LinkId id) const { return std::find(links.begin(), links.end(), id) != links.end(); }
+};
+
+Plan current_plan(const View& v) {
+  Plan p;
+  const auto& nav = v.journal.navigation();
+  if (!nav || !nav->running() || v.inspecting()) return p;
+  p.links = nav->plan;
+  if (v.snapshot().nav_phase == controller::core::NavPhase::kTraversing) p.driving = v.snapshot().nav_link;
+  return p;
+}
+
 void draw_links(const Canvas& canvas, const cm::WorldMap& map, const std::vector<DrawnLink>& drawn,
-                const DrawnLink* hover) {
+                const DrawnLink* hover, const Plan& plan) {
+  for (const DrawnLink& l : drawn)  // the plan first, under everything
+    if (plan.has(l.id)) canvas.line(l.a, l.b, l.id == plan.driving ? kDriving : kPlan, l.id == plan.driving ? 12.0f : 9.0f);
   for (const DrawnLink& l : drawn) {
-    const double c = map.link(l.id).confidence;
+    const cm::Link& link = map.link(l.id);
+    const double c = link.confidence;
     if (&l == hover) canvas.line(l.a, l.b, kSelected, 6.0f);
     canvas.arrow(l.a, l.b, confidence_colour(c), 1.5f + 2.5f * static_cast<float>(c), 10.0f);
     // The label on the right of travel, clear of the arrow going the other way.
     const hal::Vec2 d = l.b - l.a;
     const float n = static_cast<float>(d.norm());
     const ImVec2 off{static_cast<float>(d.y) / n * 16.0f - 12.0f, static_cast<float>(d.x) / n * 16.0f - 7.0f};
-    canvas.text((l.a + l.b) * 0.5, confidence_colour(c), format("%.2f", c).c_str(), off);
+    const std::string label = link.successes + link.failures > 0
+                                  ? format("%.2f (%d/%d)", c, link.successes, link.failures)
+                                  : format("%.2f", c);
+    canvas.text((l.a + l.b) * 0.5, confidence_colour(c), label.c_str(), off);
   }
 }
 
@@ -80,7 +106,7 @@ void legend() {
                                               confidence_colour(i / 23.0));
   ImGui::Dummy({w, h});
   ImGui::SameLine();
-  ImGui::TextUnformatted("0 .. 1");
+  ImGui::TextUnformatted("0 .. 1  (successes/failures)");
 }
 
 void tooltip(const View& v, const cm::Link& l) {
@@ -117,6 +143,17 @@ void NetworkWindow::draw(bool* open, const View& v, Shared& shared) {
   ImGui::Text("%d places, %d links", map.place_count(), map.link_count());
   ImGui::SameLine();
   legend();
+  const Plan plan = current_plan(v);
+  if (!plan.links.empty()) {
+    std::string route = "plan:";
+    for (std::size_t i = 0; i < plan.links.size(); ++i) {
+      if (!plan.links[i].valid() || plan.links[i].value >= map.link_count()) continue;
+      const cm::Link& l = map.link(plan.links[i]);
+      if (i == 0) route += " " + std::string(map.place(l.from).name.view());
+      route += " -> " + std::string(map.place(l.to).name.view());
+    }
+    ImGui::TextColored({0.3f, 0.8f, 1.0f, 1.0f}, "%s", route.c_str());
+  }
   const RoomFrames frames(map, v.sim ? &v.sim->world() : nullptr);
   Bounds fit;
   std::vector<hal::Vec2> at(static_cast<std::size_t>(map.place_count()));
@@ -144,7 +181,7 @@ void NetworkWindow::draw(bool* open, const View& v, Shared& shared) {
         best = dpx;
         hover = &l;
       }
-  draw_links(canvas, map, drawn, hover);
+  draw_links(canvas, map, drawn, hover, plan);
   std::string hovered_place;
   for (const auto p : cm::places(map)) {
     const std::string name(map.place(p).name.view());

@@ -1,6 +1,5 @@
 // The console's windows by id, with their titles and the names a script opens them by. A new
-// window (the Navigate window, when the navigation executive lands) is a row here, a file
-// under console/windows/ and a member of the Desk.
+// window is a row here, a file under console/windows/ and a member of the Desk.
 #pragma once
 
 #include <array>
@@ -9,8 +8,8 @@
 
 namespace magellan::console {
 
-enum class WindowId : int { kWorld, kRoomGrid, kPlaces, kMatch, kNetwork, kTeach, kSimulation, kEvents };
-inline constexpr int kWindowCount = 8;
+enum class WindowId : int { kWorld, kRoomGrid, kPlaces, kMatch, kNetwork, kTeach, kNavigate, kSimulation, kEvents };
+inline constexpr int kWindowCount = 9;
 
 struct WindowInfo {
   WindowId id;
@@ -26,6 +25,7 @@ inline constexpr std::array<WindowInfo, kWindowCount> kWindows = {{
     {WindowId::kMatch, "Match", "match", true},
     {WindowId::kNetwork, "Network", "network", false},
     {WindowId::kTeach, "Teach", "teach", true},
+    {WindowId::kNavigate, "Navigate", "navigate", true},
     {WindowId::kSimulation, "Simulation", "simulation", true},
     {WindowId::kEvents, "Events", "events", false},
 }};

@@ -71,6 +71,12 @@ struct TeachWindow {
   void draw(bool* open, const View& v, Operator& op);
 };
 
+struct NavigateWindow {
+  std::string destination;
+  std::uint32_t last = 0;  // the last navigation command, whose outcome the window shows
+  void draw(bool* open, const View& v, Operator& op);
+};
+
 struct SimulationWindow {
   float kidnap[3] = {0, 0, 0};  // x m, y m, heading deg
   std::string layout;
@@ -117,6 +123,7 @@ class Desk {
   MatchWindow match_;
   NetworkWindow network_;
   TeachWindow teach_;
+  NavigateWindow navigate_;
   SimulationWindow simulation_;
   EventsWindow events_;
 };

@@ -80,20 +80,32 @@ constexpr double kNetwork[4] = {0.04, 0.62, 0.32, 0.92};
 // Inspecting a database, the Network window takes the left half; the places lie in its middle.
 constexpr double kInspectedNetwork[4] = {0.04, 0.35, 0.41, 0.70};
 
-const char* kTeachScript = R"(# two places in the NCARAI library, linked both ways
+const char* kTeachScript = R"(# two places in the NCARAI library, linked both ways, and a trip between them
 open all
 viewpoint library          # the library's room grid, swept at the start
 teach south_end library    # the robot starts here
 drive 5.2 8.6              # up the library
 teach north_end library
 link south_end north_end 0.6 both
-recognize                  # where it stands: north_end
-select north_end
+navigate south_end         # over the network: recognize, plan, traverse, confirm
+recognize                  # where it stands: south_end
+select south_end
 )";
+
+// Runs the onboard program as a user would, its output (both streams) kept.
+Run magellan_program(const test::TempDir& dir, const std::string& args) {
+  const std::string out = dir.file("magellan.out");
+  const int raw = std::system((std::string(MAGELLAN_PROGRAM) + " " + args + " > " + out + " 2>&1").c_str());
+  std::ifstream in(out);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
+}
 
 }  // namespace
 
-TEST_CASE("a scripted session teaches two places, links them, and screenshots the grids and the network",
+TEST_CASE("a scripted session teaches two places, links them, navigates between them and screenshots the "
+          "grids and the network",
           "[gui]") {
   const test::TempDir dir;
   const std::string db = dir.file("console.db"), script = dir.file("teach.txt"), png = dir.file("shot.png");
@@ -103,21 +115,31 @@ TEST_CASE("a scripted session teaches two places, links them, and screenshots th
   INFO(r.output);
   REQUIRE(r.status == 0);
 
-  storage::Database file(db, storage::OpenMode::kReadOnly);
-  storage::MapStore maps(file);
-  CHECK(maps.place_names() == std::vector<std::string>{"north_end", "south_end"});
-  CHECK(maps.room_names() == std::vector<std::string>{"library"});
-  const auto north = maps.read_place("north_end"), south = maps.read_place("south_end");
-  REQUIRE(north);
-  REQUIRE(south);
-  // 6.4 m apart in the world, as driven (the room's frame is turned from the world's).
-  const hal::Vec2 apart = north->pose_in_room.translation() - south->pose_in_room.translation();
-  CHECK(apart.norm() == Approx(6.4).margin(0.15));
-  storage::NetworkStore net(file);
-  for (const auto& [from, to] : {std::pair{"south_end", "north_end"}, {"north_end", "south_end"}}) {
-    const auto link = net.read_link(from, to);
-    REQUIRE(link);
-    CHECK(link->confidence == Approx(0.6));
+  {
+    storage::Database file(db, storage::OpenMode::kReadOnly);
+    storage::MapStore maps(file);
+    CHECK(maps.place_names() == std::vector<std::string>{"north_end", "south_end"});
+    CHECK(maps.room_names() == std::vector<std::string>{"library"});
+    const auto north = maps.read_place("north_end"), south = maps.read_place("south_end");
+    REQUIRE(north);
+    REQUIRE(south);
+    // 6.4 m apart in the world, as driven (the room's frame is turned from the world's).
+    const hal::Vec2 apart = north->pose_in_room.translation() - south->pose_in_room.translation();
+    CHECK(apart.norm() == Approx(6.4).margin(0.15));
+    storage::NetworkStore net(file);
+    // The link the robot did not drive keeps the operator's confidence; the one it drove has
+    // learned from the trip, and link_events holds the change under the console's run.
+    const auto up = net.read_link("south_end", "north_end"), down = net.read_link("north_end", "south_end");
+    REQUIRE(up);
+    REQUIRE(down);
+    CHECK(up->confidence == Approx(0.6));
+    CHECK(down->confidence > 0.6);
+    CHECK(down->successes == 1);
+    const auto history = net.history("north_end", "south_end");
+    REQUIRE(history.size() == 1);
+    CHECK(history[0].outcome == storage::LinkOutcome::kSuccess);
+    CHECK(history[0].before == Approx(0.6));
+    CHECK(history[0].run_id > 0);
   }
 
   const Image shot(png);
@@ -141,6 +163,17 @@ TEST_CASE("a scripted session teaches two places, links them, and screenshots th
       view.variety(kInspectedNetwork[0], kInspectedNetwork[1], kInspectedNetwork[2], kInspectedNetwork[3]);
   CHECK(colours >= 10);
   CHECK(spread > 10.0);
+
+  // What the console taught, `magellan navigate` uses from the same file: from the world's
+  // start (beside south_end) to north_end, over the link the operator gave.
+  const Run n = magellan_program(dir, "navigate --world ncarai --db " + db + " --to north_end");
+  INFO(n.output);
+  CHECK(n.status == 0);
+  CHECK_THAT(n.output, Catch::Contains("arrived at north_end"));
+  storage::Database after(db, storage::OpenMode::kReadOnly);
+  storage::NetworkStore net(after);
+  CHECK(net.read_link("south_end", "north_end")->successes == 1);
+  CHECK(net.history("south_end", "north_end").size() == 1);
 }
 
 TEST_CASE("deleting a place or a link through the console removes it from the database and the robot goes on",
@@ -184,6 +217,14 @@ TEST_CASE("a script that does not parse or fails names its line, and no screensh
   r = console(dir, "--world ncarai --db " + db + " --script " + dir.file("unknown.txt") + " --screenshot " + png);
   CHECK(r.status != 0);
   CHECK_THAT(r.output, Catch::Contains("unknown.txt:2:") && Catch::Contains("unknown place"));
+  write(dir.file("arrival.txt"), "wait 2\nwait-arrival\n");  // no navigation under way
+  r = console(dir, "--world ncarai --db " + db + " --script " + dir.file("arrival.txt") + " --screenshot " + png);
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Catch::Contains("arrival.txt:2: no navigation to wait for"));
+  write(dir.file("nowhere.txt"), "wait 2\nnavigate nowhere\n");
+  r = console(dir, "--world ncarai --db " + db + " --script " + dir.file("nowhere.txt") + " --screenshot " + png);
+  CHECK(r.status != 0);
+  CHECK_THAT(r.output, Catch::Contains("nowhere.txt:2:") && Catch::Contains("unknown place"));
   write(dir.file("layout.txt"), "layout rearranged\n");  // NCARAI has no layouts
   r = console(dir, "--world ncarai --db " + db + " --script " + dir.file("layout.txt") + " --screenshot " + png);
   CHECK(r.status != 0);
