@@ -63,7 +63,7 @@ struct Describe {
                               r.margin, static_cast<long long>(r.evaluations));
     if (r.status == controller::recognition::RecognitionStatus::kAmbiguous) {
       text += std::string(" (") + to_string(r.ambiguity) + "; candidates";
-      for (int i = 0; i < r.candidate_count; ++i) text += " " + place_name(map, r.candidates[i].place);
+      for (int i = 0; i < r.candidate_count; ++i) text.append(" ").append(place_name(map, r.candidates[i].place));
       text += ")";
     }
     if (r.resolved_by_prior) text += ", resolved by the pose prior";
@@ -110,7 +110,7 @@ struct Describe {
   }
   std::string operator()(const cc::RoutePlanned& m) const {
     std::string text = "route from " + place_name(map, m.from) + " to " + place_name(map, m.goal) + ":";
-    for (int i = 0; i < m.route.count; ++i) text += " " + link_name(map, m.route.links[i]);
+    for (int i = 0; i < m.route.count; ++i) text.append(" ").append(link_name(map, m.route.links[i]));
     text += format(", cost %.2f", m.route.cost);
     if (m.replans > 0) text += format(" (re-plan %d)", m.replans);
     return text;

@@ -149,8 +149,8 @@ void NetworkWindow::draw(bool* open, const View& v, Shared& shared) {
     for (std::size_t i = 0; i < plan.links.size(); ++i) {
       if (!plan.links[i].valid() || plan.links[i].value >= map.link_count()) continue;
       const cm::Link& l = map.link(plan.links[i]);
-      if (i == 0) route += " " + std::string(map.place(l.from).name.view());
-      route += " -> " + std::string(map.place(l.to).name.view());
+      if (i == 0) route.append(" ").append(map.place(l.from).name.view());
+      route.append(" -> ").append(map.place(l.to).name.view());
     }
     ImGui::TextColored({0.3f, 0.8f, 1.0f, 1.0f}, "%s", route.c_str());
   }
