@@ -14,14 +14,15 @@ namespace {
 constexpr float kLayout[kWindowCount][4] = {
     {0.00f, 0.00f, 0.36f, 0.53f},  // World
     {0.36f, 0.00f, 0.32f, 0.53f},  // Room grid
-    {0.68f, 0.48f, 0.32f, 0.26f},  // Places
+    {0.68f, 0.69f, 0.32f, 0.16f},  // Places
     {0.36f, 0.53f, 0.32f, 0.47f},  // Match
     {0.00f, 0.53f, 0.36f, 0.47f},  // Network
-    {0.68f, 0.00f, 0.32f, 0.30f},  // Teach
-    {0.68f, 0.30f, 0.32f, 0.18f},  // Simulation
-    {0.68f, 0.83f, 0.32f, 0.17f},  // Events
+    {0.68f, 0.00f, 0.32f, 0.28f},  // Teach
+    {0.68f, 0.28f, 0.32f, 0.25f},  // Navigate
+    {0.68f, 0.53f, 0.32f, 0.16f},  // Simulation
+    {0.68f, 0.85f, 0.32f, 0.15f},  // Events
 };
-// Inspecting a database: no World, Match, Teach or Simulation; the network gets the left half.
+// Inspecting a database: no World, Match, Teach, Navigate or Simulation; the network gets the left half.
 constexpr float kInspectLayout[kWindowCount][4] = {
     {0, 0, 0, 0},
     {0.45f, 0.00f, 0.30f, 0.60f},  // Room grid

@@ -85,13 +85,17 @@ void draw_links(const Canvas& canvas, const cm::WorldMap& map, const std::vector
     const double c = link.confidence;
     if (&l == hover) canvas.line(l.a, l.b, kSelected, 6.0f);
     canvas.arrow(l.a, l.b, confidence_colour(c), 1.5f + 2.5f * static_cast<float>(c), 10.0f);
-    // The label on the right of travel, clear of the arrow going the other way.
-    const hal::Vec2 d = l.b - l.a;
-    const float n = static_cast<float>(d.norm());
-    const ImVec2 off{static_cast<float>(d.y) / n * 16.0f - 12.0f, static_cast<float>(d.x) / n * 16.0f - 7.0f};
+    // The label on the right of travel, its middle as far out as its half size across the
+    // arrow, so that it keeps clear of the arrow going the other way and of that one's label.
     const std::string label = link.successes + link.failures > 0
                                   ? format("%.2f (%d/%d)", c, link.successes, link.failures)
                                   : format("%.2f", c);
+    const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+    const hal::Vec2 d = l.b - l.a;
+    const float n = static_cast<float>(d.norm());
+    const float nx = static_cast<float>(d.y) / n, ny = static_cast<float>(d.x) / n;  // right of travel, on screen
+    const float out = 8.0f + std::abs(nx) * size.x * 0.5f + std::abs(ny) * size.y * 0.5f;
+    const ImVec2 off{nx * out - size.x * 0.5f, ny * out - size.y * 0.5f};
     canvas.text((l.a + l.b) * 0.5, confidence_colour(c), label.c_str(), off);
   }
 }
