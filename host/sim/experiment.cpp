@@ -144,7 +144,12 @@ struct Run {
 void prepare_map(Run& r) {
   const hal::sim::World& w = r.sim.world();
   if (!r.o.db.empty() && has_taught_map(r.o.db)) {
-    load_taught_map(r.o.db, expectation_of(w), r.ctl);
+    MapExpectation expected = expectation_of(w);
+    if (!r.o.trip_to.empty()) {  // one trip (`navigate`): the map needs its places, not all the world's
+      expected.places = {r.o.trip_to};
+      if (!r.o.trip_from.empty()) expected.places.push_back(r.o.trip_from);
+    }
+    load_taught_map(r.o.db, expected, r.ctl);
     r.res.loaded = true;
     const core::Snapshot& s = r.ctl.snapshot();
     r.loop.run_until([&] { return !s.similarity_pending; }, 100000, nullptr);

@@ -83,13 +83,13 @@ constexpr double kInspectedNetwork[4] = {0.04, 0.35, 0.41, 0.70};
 const char* kTeachScript = R"(# two places in the NCARAI library, linked both ways, and a trip between them
 open all
 viewpoint library          # the library's room grid, swept at the start
-teach south_end library    # the robot starts here
+teach library_south library  # the robot starts here
 drive 5.2 8.6              # up the library
-teach north_end library
-link south_end north_end 0.6 both
-navigate south_end         # over the network: recognize, plan, traverse, confirm
-recognize                  # where it stands: south_end
-select south_end
+teach library_north library
+link library_south library_north 0.6 both
+navigate library_south     # over the network: recognize, plan, traverse, confirm
+recognize                  # where it stands: library_south
+select library_south
 )";
 
 // Runs the onboard program as a user would, its output (both streams) kept.
@@ -118,9 +118,9 @@ TEST_CASE("a scripted session teaches two places, links them, navigates between 
   {
     storage::Database file(db, storage::OpenMode::kReadOnly);
     storage::MapStore maps(file);
-    CHECK(maps.place_names() == std::vector<std::string>{"north_end", "south_end"});
+    CHECK(maps.place_names() == std::vector<std::string>{"library_north", "library_south"});
     CHECK(maps.room_names() == std::vector<std::string>{"library"});
-    const auto north = maps.read_place("north_end"), south = maps.read_place("south_end");
+    const auto north = maps.read_place("library_north"), south = maps.read_place("library_south");
     REQUIRE(north);
     REQUIRE(south);
     // 6.4 m apart in the world, as driven (the room's frame is turned from the world's).
@@ -129,13 +129,13 @@ TEST_CASE("a scripted session teaches two places, links them, navigates between 
     storage::NetworkStore net(file);
     // The link the robot did not drive keeps the operator's confidence; the one it drove has
     // learned from the trip, and link_events holds the change under the console's run.
-    const auto up = net.read_link("south_end", "north_end"), down = net.read_link("north_end", "south_end");
+    const auto up = net.read_link("library_south", "library_north"), down = net.read_link("library_north", "library_south");
     REQUIRE(up);
     REQUIRE(down);
     CHECK(up->confidence == Approx(0.6));
     CHECK(down->confidence > 0.6);
     CHECK(down->successes == 1);
-    const auto history = net.history("north_end", "south_end");
+    const auto history = net.history("library_north", "library_south");
     REQUIRE(history.size() == 1);
     CHECK(history[0].outcome == storage::LinkOutcome::kSuccess);
     CHECK(history[0].before == Approx(0.6));
@@ -165,15 +165,17 @@ TEST_CASE("a scripted session teaches two places, links them, navigates between 
   CHECK(spread > 10.0);
 
   // What the console taught, `magellan navigate` uses from the same file: from the world's
-  // start (beside south_end) to north_end, over the link the operator gave.
-  const Run n = magellan_program(dir, "navigate --world ncarai --db " + db + " --to north_end");
+  // start (at library_south) to library_north, over the link the operator gave. (It measures
+  // the arrival against the world's place of that name, so the places above were taught
+  // where the world file has them, under its names.)
+  const Run n = magellan_program(dir, "navigate --world ncarai --db " + db + " --to library_north");
   INFO(n.output);
   CHECK(n.status == 0);
-  CHECK_THAT(n.output, Catch::Contains("arrived at north_end"));
+  CHECK_THAT(n.output, Catch::Contains("arrived at library_north"));
   storage::Database after(db, storage::OpenMode::kReadOnly);
   storage::NetworkStore net(after);
-  CHECK(net.read_link("south_end", "north_end")->successes == 1);
-  CHECK(net.history("south_end", "north_end").size() == 1);
+  CHECK(net.read_link("library_south", "library_north")->successes == 1);
+  CHECK(net.history("library_south", "library_north").size() == 1);
 }
 
 TEST_CASE("deleting a place or a link through the console removes it from the database and the robot goes on",
