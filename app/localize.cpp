@@ -12,6 +12,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/record_option.hpp"
 #include "host/report.hpp"
 #include "host/sim/localization_run.hpp"
 
@@ -35,6 +36,7 @@ struct LocalizeArgs {
   std::string csv;
   std::string registrations;
   std::string db = "magellan.db";
+  std::string record;
 };
 
 // Translation and heading error statistics of one run.
@@ -160,14 +162,17 @@ void write_json(const LocalizeArgs& a, const hal::sim::World& world, const Local
 
 void run_localize(const LocalizeArgs& a) {
   check_files({{"--world", world_file(a.world)}, {"--db", a.db}},
-              {{"--json", a.json}, {"--csv", a.csv}, {"--registrations", a.registrations}});
+              {{"--json", a.json}, {"--csv", a.csv}, {"--registrations", a.registrations}, {"--record", a.record}});
   if (a.adapt == "on") check_adaptable_map(a.db);  // fail now, not after the whole drive
   const hal::sim::World world = hal::sim::load_world(a.world);
   if (!a.layout.empty() && !world.find_layout(a.layout))
     throw std::runtime_error(world.source + ": no layout '" + a.layout + "'");
   host::sim::LocalizationRunOptions o{a.db, a.layout, true, a.adapt == "on", a.learn_scale == "on",
                                       a.distance_m, a.seed};
+  o.observe = recorder(a.record, "localize", a.world, a.seed, a.db);  // the first run only
   const LocalizationRun cl = host::sim::run_localization(world, o);
+  if (!a.record.empty()) std::cout << "recorded the continuous-localization run into " << a.record << '\n';
+  o.observe = nullptr;
   o.localize = false;
   const LocalizationRun dr = host::sim::run_localization(world, o);
   const Errors ce = errors_of(cl), de = errors_of(dr);
@@ -208,6 +213,7 @@ void add_localize_command(CLI::App& app) {
                   "Write every registration of the continuous-localization run (status, score, "
                   "margin, agreement, the profile's leads over slides along x and y and over "
                   "turns, correction, the error before it) as CSV to this file");
+  add_record_option(*cmd, args->record);
   cmd->callback([args] { run_localize(*args); });
 }
 

@@ -8,6 +8,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/record_option.hpp"
 #include "hal/io/robot_config_file.hpp"
 #include "host/report.hpp"
 #include "host/sim/recognition_trials.hpp"
@@ -36,6 +37,7 @@ struct RecognizeArgs {
   std::string json;
   std::string csv;
   std::string db = "magellan.db";
+  std::string record;
 };
 
 using host::sim::Outcome;
@@ -192,7 +194,8 @@ void write_csv(const std::string& path, const std::vector<Trial>& trials) {
 }
 
 void run_recognize(const RecognizeArgs& a) {
-  check_files({{"--world", world_file(a.world)}, {"--db", a.db}}, {{"--json", a.json}, {"--csv", a.csv}});
+  check_files({{"--world", world_file(a.world)}, {"--db", a.db}},
+              {{"--json", a.json}, {"--csv", a.csv}, {"--record", a.record}});
   // Build: the world, the simulator, a controller sized for the world, the host loop.
   const hal::sim::World world = hal::sim::load_world(a.world);
   const hal::RobotConfig robot = hal::io::default_robot_config();
@@ -202,6 +205,9 @@ void run_recognize(const RecognizeArgs& a) {
   options.recognition.matcher = a.matcher == "paper" ? Matcher::kPaper : Matcher::kFast;
   controller::core::Controller ctl(robot, options);
   host::RunLoop loop(simulator, ctl);
+  const host::ObserverFactory make_recorder = recorder(a.record, "recognize", a.world, a.seed, a.db);
+  const std::unique_ptr<host::TickObserver> rec = make_recorder ? make_recorder(ctl) : nullptr;
+  loop.observe(rec.get());
 
   // Run: the map, then the trials.
   const host::sim::TeachReport taught = host::sim::load_or_teach(a.db, simulator, loop);
@@ -217,6 +223,11 @@ void run_recognize(const RecognizeArgs& a) {
     o.pose_prior = a.prior == "odometry";
     trials = host::sim::run_trials(simulator, loop, o,
                                    [&](int done) { progress.update(static_cast<std::uint64_t>(done)); });
+  }
+
+  if (rec) {
+    rec->finish();
+    std::cout << "recorded the run into " << a.record << '\n';
   }
 
   // Report and write.
@@ -257,6 +268,7 @@ void add_recognize_command(CLI::App& app) {
   cmd->add_option("--db", args->db,
                   "Load the taught map from this database when it exists (else teach in memory)")
       ->capture_default_str();
+  add_record_option(*cmd, args->record);
   cmd->callback([args] { run_recognize(*args); });
 }
 

@@ -19,3 +19,10 @@ file(GLOB host_carmen_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/carm
 add_library(magellan_host_carmen STATIC ${host_carmen_sources})
 magellan_include_view(magellan_host_carmen host/carmen)
 target_link_libraries(magellan_host_carmen PUBLIC magellan_host magellan_carmen)
+
+# magellan_host_replay: recording a run into a replay log and replaying one (docs/replay.md),
+# over the log format and backend of hal/replay.
+file(GLOB host_replay_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/replay/*.cpp)
+add_library(magellan_host_replay STATIC ${host_replay_sources})
+magellan_include_view(magellan_host_replay host/replay)
+target_link_libraries(magellan_host_replay PUBLIC magellan_host magellan_replay)

@@ -8,6 +8,7 @@
 
 #include "controller/core/controller.hpp"
 #include "hal/robot_backend.hpp"
+#include "host/tick_observer.hpp"
 
 namespace magellan::host {
 
@@ -19,9 +20,12 @@ class RunLoop {
 
   // Runs one period and hands every event the controller emitted to sink.
   void step(const EventSink& sink) {
+    const hal::SensorFrame& frame = backend_.read();
+    if (observer_) observer_->before_tick(frame, controller_);
     const auto t0 = std::chrono::steady_clock::now();
-    const hal::CommandFrame cmd = controller_.tick(backend_.read());
+    const hal::CommandFrame cmd = controller_.tick(frame);
     last_tick_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (observer_) observer_->after_tick(cmd, controller_);
     backend_.write(cmd);
     backend_.advance();
     controller::core::Event e;
@@ -39,6 +43,10 @@ class RunLoop {
     return pred();
   }
 
+  // Every period from now on is shown to `observer` (a replay recorder), borrowed; nullptr
+  // stops. Its time is not part of last_tick_seconds().
+  void observe(TickObserver* observer) { observer_ = observer; }
+
   // Wall time the last tick() took (the host measures; the controller has no clock).
   double last_tick_seconds() const { return last_tick_s_; }
   controller::core::Controller& controller() { return controller_; }
@@ -46,6 +54,7 @@ class RunLoop {
 
  private:
   double last_tick_s_ = 0.0;
+  TickObserver* observer_ = nullptr;
   hal::RobotBackend& backend_;
   controller::core::Controller& controller_;
 };

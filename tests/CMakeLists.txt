@@ -9,7 +9,7 @@ target_link_libraries(magellan_test_main PUBLIC Catch2::Catch2)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(magellan_test_support STATIC ${support_sources})
 magellan_include_view(magellan_test_support tests/support)
-target_link_libraries(magellan_test_support PUBLIC magellan_host_sim magellan_host_carmen)
+target_link_libraries(magellan_test_support PUBLIC magellan_host_sim magellan_host_carmen magellan_host_replay)
 # Data sets the tests use when present (reference maps, real robots' logs); a checkout beside
 # the shared folder finds them, another build points here with -DMAGELLAN_SHARED_DATA_DIR.
 set(MAGELLAN_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH

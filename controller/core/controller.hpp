@@ -102,6 +102,8 @@ class Controller {
   const grid::EvidenceGrid& recognition_grid() const { return scratch_grid_; }
   const recognition::Recognizer& recognizer() const { return recognizer_; }
   const localization::Localizer& localizer() const { return localizer_; }
+  // The commands the next tick will take, oldest first (a replay recorder logs them).
+  const base::FixedQueue<Command>& inbox() const { return inbox_; }
   // Hash of everything that determines future behaviour: pose and odometry, the executive
   // (activity, sweep, job progress, pending results), the map, the localizer and the queues.
   std::uint64_t state_hash() const;

@@ -1,6 +1,7 @@
 #include "host/sim/localization_run.hpp"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "hal/io/robot_config_file.hpp"
@@ -111,6 +112,8 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
   if (!o.learn_scale) options.localization.scale_gain = 0.0;
   controller::core::Controller ctl(robot, options);
   RunLoop loop(simulator, ctl);
+  const std::unique_ptr<TickObserver> observer = o.observe ? o.observe(ctl) : nullptr;
+  loop.observe(observer.get());
   LocalizationRun res;
   const TeachReport taught = load_or_teach(o.db, simulator, loop);
   res.loaded = taught.loaded;
@@ -169,6 +172,7 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
     if (d >= o.distance_m) break;
   }
   res.distance_m = simulator.stats().distance_m;
+  if (observer) observer->finish();
   collect(ctl, correction_sum, res);
   // What the map learned outlives the run: the adapted room grids go back to the database.
   if (o.localize && o.adapt && res.loaded)

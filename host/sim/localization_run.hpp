@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hal/sim/world.hpp"
+#include "host/tick_observer.hpp"
 
 namespace magellan::host::sim {
 
@@ -21,6 +22,7 @@ struct LocalizationRunOptions {
   bool learn_scale = true;  // learn the encoders' translation scale
   double distance_m = 200.0;
   std::uint64_t seed = 1;
+  ObserverFactory observe;  // watches every tick of the run, teaching included (--record)
 };
 
 struct Sample {
