@@ -12,5 +12,6 @@ void add_db_command(CLI::App& app);
 void add_map_command(CLI::App& app);
 void add_localize_command(CLI::App& app);
 void add_carmen_command(CLI::App& app);
+void add_replay_command(CLI::App& app);
 
 }  // namespace magellan::app

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   magellan::app::add_map_command(app);
   magellan::app::add_localize_command(app);
   magellan::app::add_carmen_command(app);
+  magellan::app::add_replay_command(app);
   // CLI11 would answer a mistyped subcommand with "A subcommand is required".
   if (const std::string unknown = magellan::app::unknown_subcommand(app, argc, argv); !unknown.empty())
     return app.exit(CLI::ExtrasError(unknown, CLI::ExitCodes::ExtrasError));
