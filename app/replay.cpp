@@ -49,6 +49,8 @@ void write_json(const ReplayArgs& a, const host::replay::ReplayResult& r) {
                 {"diverged", r.divergence.has_value()},
                 {"stopped_early", r.stopped_early},
                 {"log_end", tail_name(r.tail)},
+                {"commands", static_cast<std::int64_t>(r.commands)},
+                {"last_state_hash", host::replay::hex(r.last_state_hash)},
                 {"options_changed", !r.options_note.empty()}};
   if (r.divergence)
     j.insert("first_divergence", toml::table{{"tick", static_cast<std::int64_t>(r.divergence->tick)},
@@ -67,6 +69,8 @@ void report(const ReplayArgs& a, const host::replay::ReplayResult& r) {
   } else {
     std::cout << "replayed " << r.ticks_matched << " ticks, all matched (command frames and state hashes)"
               << (r.stopped_early ? ", stopped after --until" : "") << '\n';
+    std::cout << "summary: " << r.ticks_matched << " ticks, " << r.commands << " operator commands, last state hash "
+              << host::replay::hex(r.last_state_hash) << '\n';
   }
   if (r.tail != LogTail::kEnd && !r.stopped_early && !r.divergence) std::cout << "note: the log " << r.tail_note << '\n';
   if (!a.json.empty()) write_json(a, r);

@@ -59,3 +59,34 @@ if(MAGELLAN_CONSOLE)
     MAGELLAN_CONSOLE_PROGRAM="$<TARGET_FILE:magellan-console>")
   add_dependencies(test_console magellan-console)
 endif()
+
+# Golden replay logs (tests/data/replay, docs/replay.md): the maps their runs loaded are
+# taught afresh (teaching is deterministic too: a different map is refused by its hash), then
+# each log replays bit for bit with this build of the program and with a Debug build of it,
+# whose state hashes must be the optimized build's. scripts/regen-golden remakes the logs.
+if(TARGET magellan)
+  set(golden_work ${CMAKE_BINARY_DIR}/replay_golden)
+  set(golden_data ${PROJECT_SOURCE_DIR}/tests/data/replay)
+  set(debug_tree ${CMAKE_BINARY_DIR}/debug)
+  file(MAKE_DIRECTORY ${golden_work})
+  add_test(NAME "replay: teach the golden logs' maps"
+           COMMAND sh -c "rm -f ncarai.db* stanford.db* && \"$<TARGET_FILE:magellan>\" teach --world ncarai --db ncarai.db >/dev/null && \"$<TARGET_FILE:magellan>\" teach --world stanford --db stanford.db >/dev/null"
+           WORKING_DIRECTORY ${golden_work})
+  set_tests_properties("replay: teach the golden logs' maps" PROPERTIES FIXTURES_SETUP replay_maps LABELS integration TIMEOUT 600)
+  # A Debug build of the program only (no tests, no benchmarks, no debug information: -O0 is
+  # what differs), incremental after the first run.
+  add_test(NAME "replay: build the program in Debug"
+           COMMAND sh -c "${CMAKE_COMMAND} -S \"${PROJECT_SOURCE_DIR}\" -B \"${debug_tree}\" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DMAGELLAN_TESTS=OFF -DMAGELLAN_BENCH=OFF -DMAGELLAN_CONSOLE=OFF >/dev/null && ${CMAKE_COMMAND} --build \"${debug_tree}\" --target magellan -j2")
+  set_tests_properties("replay: build the program in Debug" PROPERTIES FIXTURES_SETUP replay_debug LABELS integration TIMEOUT 1500)
+  file(GLOB golden_logs CONFIGURE_DEPENDS ${golden_data}/*.mlog)
+  foreach(log IN LISTS golden_logs)
+    get_filename_component(name ${log} NAME_WE)
+    string(REGEX MATCH "^[a-z]+" world ${name})
+    add_test(NAME "replay: golden ${name}" COMMAND magellan replay ${log} --db ${golden_work}/${world}.db)
+    set_tests_properties("replay: golden ${name}" PROPERTIES FIXTURES_REQUIRED replay_maps LABELS integration
+                         PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* ticks, all matched")
+    add_test(NAME "replay: golden ${name}, Debug build" COMMAND ${debug_tree}/app/magellan replay ${log} --db ${golden_work}/${world}.db)
+    set_tests_properties("replay: golden ${name}, Debug build" PROPERTIES FIXTURES_REQUIRED "replay_maps;replay_debug"
+                         LABELS integration PASS_REGULAR_EXPRESSION "replayed [1-9][0-9]* ticks, all matched")
+  endforeach()
+endif()

@@ -21,11 +21,7 @@ namespace core = controller::core;
 
 namespace {
 
-std::string hex64(std::uint64_t v) {
-  char s[19];
-  std::snprintf(s, sizeof s, "0x%016llx", static_cast<unsigned long long>(v));
-  return s;
-}
+std::string hex64(std::uint64_t v) { return hex(v); }
 
 std::string real(double v) {
   std::ostringstream s;
@@ -102,6 +98,12 @@ class HashProbe : public TickObserver {
 
 }  // namespace
 
+std::string hex(std::uint64_t v) {
+  char s[19];
+  std::snprintf(s, sizeof s, "0x%016llx", static_cast<unsigned long long>(v));
+  return s;
+}
+
 ReplayResult replay(const std::string& log_path, const ReplayOptions& o) {
   ReplayBackend backend(hal::replay::LogReader::open(log_path), hal::io::default_robot_config());
   ReplayResult res;
@@ -122,6 +124,7 @@ ReplayResult replay(const std::string& log_path, const ReplayOptions& o) {
     }
     res.divergence = submit_all(rec, log_path, ctl);
     if (res.divergence) break;
+    res.commands += rec.command_count;
     loop.step(nullptr);
     if (o.dump_tick && *o.dump_tick == rec.tick && o.on_dump) o.on_dump(ctl);
     res.divergence = compare(rec.command, backend.written());

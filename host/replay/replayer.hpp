@@ -41,12 +41,16 @@ struct ReplayResult {
   std::string options_note;          // how the rebuilt options differ from the recorded ones ("" same)
   hal::replay::LogTail tail = hal::replay::LogTail::kOpen;
   std::string tail_note;
-  std::uint64_t last_state_hash = 0;
+  std::uint64_t last_state_hash = 0;  // after the last tick replayed
+  std::uint64_t commands = 0;         // operator commands fed
 };
 
 // Throws hal::replay::LogError for a log that cannot be read, std::runtime_error for a map
 // database that is not the recorded one or cannot be loaded.
 ReplayResult replay(const std::string& log_path, const ReplayOptions& options);
+
+// 0x and 16 hex digits.
+std::string hex(std::uint64_t v);
 
 // The controller's snapshot as text, one `name: value` line each (--dump).
 std::string describe(const controller::core::Controller& controller);
