@@ -22,7 +22,7 @@ void write(const std::filesystem::path& p, const std::string& text) {
   std::ofstream(p) << text;
 }
 
-const std::vector<std::string> kTops = {"hal", "controller", "storage", "host", "app", "console", "tests", "bench"};
+const std::vector<std::string> kTops = {"hal", "controller", "storage", "host", "app", "console", "tests", "bench", "fuzz"};
 
 }  // namespace
 
