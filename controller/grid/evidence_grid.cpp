@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -45,6 +46,7 @@ std::optional<Cell> EvidenceGrid::world_to_cell(hal::Vec2 p) const {
 
 void EvidenceGrid::clear() {
   std::fill(cells_.begin(), cells_.end(), static_cast<std::int16_t>(options_.prior_log_odds));
+  hash_stale_ = true;
 }
 
 bool EvidenceGrid::same_geometry(const EvidenceGrid& o) const {
@@ -58,6 +60,7 @@ bool EvidenceGrid::same_geometry(const EvidenceGrid& o) const {
 bool EvidenceGrid::copy_from(const EvidenceGrid& other) {
   if (!same_geometry(other)) return false;
   std::copy(other.cells_.begin(), other.cells_.end(), cells_.begin());
+  hash_stale_ = true;
   return true;
 }
 
@@ -67,7 +70,31 @@ int EvidenceGrid::count(CellState s) const {
   return n;
 }
 
+namespace {
+
+// The cells 8 bytes at a time in four independent FNV-1a lanes (a byte at a time is a
+// multiply per byte, and the short-term grids change every tick), folded into h.
+void add_cells(hal::Fnv1a& h, const std::vector<std::int16_t>& cells) {
+  constexpr std::uint64_t kPrime = 0x100000001B3ull;
+  std::uint64_t lane[4] = {0xCBF29CE484222325ull, 0x84222325CBF29CE4ull, 0x9E3779B97F4A7C15ull, 0xC2B2AE3D27D4EB4Full};
+  const std::size_t bytes = cells.size() * sizeof(std::int16_t);
+  const auto* p = reinterpret_cast<const unsigned char*>(cells.data());
+  std::size_t i = 0;
+  for (; i + 32 <= bytes; i += 32)
+    for (int k = 0; k < 4; ++k) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i + 8 * k, 8);
+      lane[k] = (lane[k] ^ w) * kPrime;
+    }
+  for (const std::uint64_t l : lane) h.add(l);
+  h.add_bytes(p + i, bytes - i);
+  h.add(bytes);
+}
+
+}  // namespace
+
 std::uint64_t EvidenceGrid::state_hash() const {
+  if (!hash_stale_) return hash_;
   hal::Fnv1a h;
   h.add(options_.width);
   h.add(options_.height);
@@ -75,8 +102,10 @@ std::uint64_t EvidenceGrid::state_hash() const {
   h.add(options_.prior_log_odds);
   h.add(options_.min_log_odds);
   h.add(options_.max_log_odds);
-  h.add_bytes(cells_.data(), cells_.size() * sizeof(std::int16_t));
-  return h.value();
+  add_cells(h, cells_);
+  hash_ = h.value();
+  hash_stale_ = false;
+  return hash_;
 }
 
 }  // namespace magellan::controller::grid

@@ -83,6 +83,7 @@ class EvidenceGrid {
     v = v < options_.min_log_odds ? options_.min_log_odds : v;
     v = v > options_.max_log_odds ? options_.max_log_odds : v;
     c = static_cast<std::int16_t>(v);
+    hash_stale_ = true;
   }
   // Sets a cell directly (clamped); for building grids in tests and importing stored grids.
   void set_log_odds(int cx, int cy, int value) {
@@ -90,6 +91,7 @@ class EvidenceGrid {
                   : value > options_.max_log_odds ? options_.max_log_odds
                                                   : value;
     cells_[index(cx, cy)] = static_cast<std::int16_t>(v);
+    hash_stale_ = true;
   }
   // Row-major cells, index cy * width + cx.
   const std::int16_t* data() const { return cells_.data(); }
@@ -116,12 +118,16 @@ class EvidenceGrid {
   bool same_geometry(const EvidenceGrid& other) const;
 
   int count(CellState s) const;
-  // FNV-1a over geometry and cells, for state hashes that logs and tests compare.
+  // A hash of geometry and cells, for state hashes that logs and tests compare. Kept until a
+  // cell changes: a replay recorder hashes the controller every tick, and most grids (rooms,
+  // places) change seldom.
   std::uint64_t state_hash() const;
 
  private:
   EvidenceGridOptions options_;
   std::vector<std::int16_t> cells_;
+  mutable std::uint64_t hash_ = 0;
+  mutable bool hash_stale_ = true;
 };
 
 }  // namespace magellan::controller::grid
