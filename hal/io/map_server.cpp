@@ -1,5 +1,6 @@
 #include "hal/io/map_server.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -212,7 +213,8 @@ PgmImage parse_pgm(std::string_view b, const std::string& source) {
   img.height = static_cast<int>(h);
   img.maxval = static_cast<int>(maxval);
   const std::size_t count = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
-  img.pixels.resize(count);
+  // The samples are stored as they are read: memory follows the bytes there are, never the
+  // size the header claims (a 20-byte file claiming 16384 x 16384 would take 512 MiB).
   if (binary) {
     // Exactly one whitespace byte separates the header from the samples.
     std::size_t pos = cur.pos();
@@ -224,6 +226,7 @@ PgmImage parse_pgm(std::string_view b, const std::string& source) {
     if (b.size() - pos < need)
       fail("truncated PGM data: expected " + std::to_string(need) + " bytes of pixels, found " +
            std::to_string(b.size() - pos));
+    img.pixels.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
       const auto hi = static_cast<unsigned char>(b[pos + i * bytes_per]);
       const std::uint16_t v = bytes_per == 1
@@ -234,6 +237,7 @@ PgmImage parse_pgm(std::string_view b, const std::string& source) {
       img.pixels[i] = v;
     }
   } else {
+    img.pixels.reserve(std::min(count, (b.size() - cur.pos()) / 2 + 1));  // a digit and a space each
     for (std::size_t i = 0; i < count; ++i) {
       long v = 0;
       if (!cur.number(v)) {
@@ -245,7 +249,7 @@ PgmImage parse_pgm(std::string_view b, const std::string& source) {
       }
       if (v > maxval)
         fail("bad PGM data: pixel value " + std::to_string(v) + " exceeds the maximum grey value");
-      img.pixels[i] = static_cast<std::uint16_t>(v);
+      img.pixels.push_back(static_cast<std::uint16_t>(v));
     }
   }
   return img;
