@@ -83,7 +83,7 @@ TEST_CASE("a flipped byte, a changed option and a cut log are each reported", "[
   }
 }
 
-TEST_CASE("--record is an output: it may not be an input", "[integration]") {
+TEST_CASE("the replay log of --record may not be one of the inputs", "[integration]") {
   AppFixture f;
   const ProgramRun r = run_magellan({"recognize", "--world", f.world(), "--db", f.file("none.db"), "--record", f.world()});
   CHECK(r.exit_code != 0);
