@@ -15,5 +15,6 @@ void add_carmen_command(CLI::App& app);
 void add_experiment_command(CLI::App& app);
 void add_navigate_command(CLI::App& app);
 void add_links_command(CLI::App& app);
+void add_replay_command(CLI::App& app);
 
 }  // namespace magellan::app

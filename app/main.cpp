@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   magellan::app::add_experiment_command(app);
   magellan::app::add_navigate_command(app);
   magellan::app::add_links_command(app);
+  magellan::app::add_replay_command(app);
   // CLI11 would answer a mistyped subcommand with "A subcommand is required".
   if (const std::string unknown = magellan::app::unknown_subcommand(app, argc, argv); !unknown.empty())
     return app.exit(CLI::ExtrasError(unknown, CLI::ExitCodes::ExtrasError));
