@@ -216,7 +216,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     }
     if (!recognized(r)) return nav_hypothesis_arrival(r, out);
   }
-  if (recognized(r) && nav_.with_prior && nav_scan_lost()) {
+  if (recognized(r) && nav_.with_prior && nav_scan_moved()) {
     // The sweep's laser disagreed with the room at the pose: the prior (and so the answer
     // it chose) is not to be trusted.
     nav_link_failed(LinkFailure::kLost, false);
@@ -277,7 +277,7 @@ hal::Pose2 Controller::nav_pinned_pose(const recognition::RecognitionResult& r) 
 }
 
 void Controller::nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
-  if (recognized(r) && !(nav_.with_prior && nav_scan_lost())) {
+  if (recognized(r) && !(nav_.with_prior && nav_scan_moved())) {
     nav_adopt(r.place, r.room, nav_pinned_pose(r), out, !nav_.with_prior, r.resolved_by_prior);
     return nav_plan();
   }
@@ -367,6 +367,12 @@ bool Controller::nav_scan_lost() const {
   // The laser has disagreed with the active room grid at the pose for seconds (after the
   // room switch the grid is the target room's).
   return scan_agreement_.lost();
+}
+
+bool Controller::nav_scan_moved() const {
+  // At an answer with the prior: over the sweep, or over the last second or two (a robot
+  // carried off after the sweep, while its grid was matched).
+  return scan_agreement_.lost() || scan_agreement_.lost_recently();
 }
 
 void Controller::nav_link_failed(LinkFailure why, bool penalize) {
