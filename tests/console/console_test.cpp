@@ -176,6 +176,20 @@ TEST_CASE("a scripted session teaches two places, links them, navigates between 
   storage::NetworkStore net(after);
   CHECK(net.read_link("library_south", "library_north")->successes == 1);
   CHECK(net.history("library_south", "library_north").size() == 1);
+
+  // Back in the console on that file: a navigation cancelled while the start is recognized,
+  // another waited for with wait-arrival (the robot starts at library_south: no link to drive).
+  write(script, R"(navigate library_north nowait
+wait 30
+cancel
+navigate library_south nowait
+wait-arrival
+)");
+  const Run c = console(dir, "--world ncarai --db " + db + " --script " + script + " --screenshot " + png +
+                                 " --size 1280x800");
+  INFO(c.output);
+  CHECK(c.status == 0);
+  CHECK(net.history("library_south", "library_north").size() == 1);  // nothing driven, nothing learned
 }
 
 TEST_CASE("deleting a place or a link through the console removes it from the database and the robot goes on",
