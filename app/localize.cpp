@@ -168,7 +168,7 @@ void run_localize(const LocalizeArgs& a) {
   if (!a.layout.empty() && !world.find_layout(a.layout))
     throw std::runtime_error(world.source + ": no layout '" + a.layout + "'");
   host::sim::LocalizationRunOptions o{a.db, a.layout, true, a.adapt == "on", a.learn_scale == "on",
-                                      a.distance_m, a.seed};
+                                      a.distance_m, a.seed, {}};
   o.observe = recorder(a.record, "localize", a.world, a.seed, a.db);  // the first run only
   const LocalizationRun cl = host::sim::run_localization(world, o);
   if (!a.record.empty()) std::cout << "recorded the continuous-localization run into " << a.record << '\n';
