@@ -74,10 +74,11 @@ if(TARGET magellan)
            WORKING_DIRECTORY ${golden_work})
   set_tests_properties("replay: teach the golden logs' maps" PROPERTIES FIXTURES_SETUP replay_maps LABELS integration TIMEOUT 600)
   # A Debug build of the program only (no tests, no benchmarks, no debug information: -O0 is
-  # what differs), incremental after the first run.
+  # what differs), incremental after the first run. The first build took over 25 minutes on a
+  # 2-core machine under a load of 17, hence the long limit.
   add_test(NAME "replay: build the program in Debug"
            COMMAND sh -c "${CMAKE_COMMAND} -S \"${PROJECT_SOURCE_DIR}\" -B \"${debug_tree}\" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DMAGELLAN_TESTS=OFF -DMAGELLAN_BENCH=OFF -DMAGELLAN_CONSOLE=OFF >/dev/null && ${CMAKE_COMMAND} --build \"${debug_tree}\" --target magellan -j2")
-  set_tests_properties("replay: build the program in Debug" PROPERTIES FIXTURES_SETUP replay_debug LABELS integration TIMEOUT 1500)
+  set_tests_properties("replay: build the program in Debug" PROPERTIES FIXTURES_SETUP replay_debug LABELS integration TIMEOUT 3000)
   file(GLOB golden_logs CONFIGURE_DEPENDS ${golden_data}/*.mlog)
   foreach(log IN LISTS golden_logs)
     get_filename_component(name ${log} NAME_WE)
