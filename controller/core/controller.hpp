@@ -158,8 +158,6 @@ class Controller {
   void nav_short_move(NavPhase after);
   void nav_lost(LostReason why);
   bool nav_scan_lost() const;
-  bool nav_scan_moved() const;
-  bool nav_approach_again(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   void judge_scan(const hal::SensorFrame& frame);
   bool nav_predicts(const recognition::Candidate& c) const;
   int nav_consistent(const recognition::RecognitionResult& r,

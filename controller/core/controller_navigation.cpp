@@ -24,8 +24,6 @@ void check(const ExecutiveOptions& o, const base::OptionCheck& c) {
   c.range("short_moves", o.short_moves, 0, 20);
   c.range("relocalize_attempts", o.relocalize_attempts, 1, 20);
   c.range("max_replans", o.max_replans, 0, 1000);
-  c.range("confirm_radius_m", o.confirm_radius_m, 0.05, 10.0);
-  c.range("approaches", o.approaches, 0, 20);
   c.range("hypothesis_tolerance_m", o.hypothesis_tolerance_m, 0.01, 10.0);
   c.range("hypothesis_tolerance_per_m", o.hypothesis_tolerance_per_m, 0.0, 1.0);
   c.range("hypothesis_tolerance_rad", o.hypothesis_tolerance_rad, 0.01, 3.2);
@@ -218,15 +216,13 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     }
     if (!recognized(r)) return nav_hypothesis_arrival(r, out);
   }
-  if (recognized(r) && nav_.with_prior && nav_scan_moved()) {
+  if (recognized(r) && nav_.with_prior && nav_scan_lost()) {
     // The sweep's laser disagreed with the room at the pose: the prior (and so the answer
     // it chose) is not to be trusted.
     nav_link_failed(LinkFailure::kLost, false);
     return nav_lost(LostReason::kScanDisagreement);
   }
-  if (recognized(r) && r.place == nav_.target && nav_approach_again(r, out)) return;
   if (recognized(r) && r.place == nav_.target) {
-    nav_.approaches = 0;
     const int n = network_.record(map_, nav_.link, true, snap_.timestamp_us, changes_.data(),
                                   static_cast<int>(changes_.size()));
     emit(nav_.command_id, Severity::kInfo,
@@ -266,20 +262,6 @@ void Controller::nav_hypothesis_arrival(const recognition::RecognitionResult& r,
   nav_plan();
 }
 
-bool Controller::nav_approach_again(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
-  // The place is recognized but the robot is not at it (carried off, or odometry that drifted
-  // along a corridor): take the pose and drive the rest of the way.
-  const hal::Pose2 pose = nav_pinned_pose(r);
-  const double off = (pose.translation() - map_.place(r.place).pose_in_room.translation()).norm();
-  if (off <= opt_.executive.confirm_radius_m || nav_.approaches >= opt_.executive.approaches) return false;
-  ++nav_.approaches;
-  const PlaceId before = nav_.current;
-  nav_adopt(r.place, r.room, pose, out, !nav_.with_prior, r.resolved_by_prior);
-  nav_.current = before;
-  nav_start_link();
-  return true;
-}
-
 hal::Pose2 Controller::nav_pinned_pose(const recognition::RecognitionResult& r) const {
   // An answer with the pose prior that slides along an axis (a corridor: flat further than
   // the arrival tolerance) pins the place, the heading and the position across that axis;
@@ -295,7 +277,7 @@ hal::Pose2 Controller::nav_pinned_pose(const recognition::RecognitionResult& r) 
 }
 
 void Controller::nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
-  if (recognized(r) && !(nav_.with_prior && nav_scan_moved())) {
+  if (recognized(r) && !(nav_.with_prior && nav_scan_lost())) {
     nav_adopt(r.place, r.room, nav_pinned_pose(r), out, !nav_.with_prior, r.resolved_by_prior);
     return nav_plan();
   }
@@ -313,7 +295,6 @@ void Controller::nav_learn(int count) {
 }
 
 void Controller::nav_plan() {
-  nav_.approaches = 0;
   nav_learn(network_.recover(map_, snap_.timestamp_us, changes_.data(), static_cast<int>(changes_.size())));
   if (nav_.current == nav_.goal) return nav_finish(NavOutcome::kArrived);
   if (nav_.replans > opt_.executive.max_replans) return nav_finish(NavOutcome::kGaveUp);
@@ -386,12 +367,6 @@ bool Controller::nav_scan_lost() const {
   // The laser has disagreed with the active room grid at the pose for seconds (after the
   // room switch the grid is the target room's).
   return scan_agreement_.lost();
-}
-
-bool Controller::nav_scan_moved() const {
-  // At an answer with the prior: over the sweep, or over the last second or two (a robot
-  // carried off after the sweep, while its grid was matched).
-  return scan_agreement_.lost() || scan_agreement_.lost_recently();
 }
 
 void Controller::nav_link_failed(LinkFailure why, bool penalize) {

@@ -40,11 +40,6 @@ struct ExecutiveOptions {
   // short_moves times before the answer "ambiguous".
   double short_move_m = 0.35;
   int short_moves = 2;
-  // An arrival is confirmed only where recognition puts the robot within this of the place's
-  // centre (the recognition window); farther, the pose is taken and the rest of the way
-  // driven, at most approaches times per link.
-  double confirm_radius_m = 0.6;
-  int approaches = 2;
   // Re-localization attempts (short moves between) before giving up.
   int relocalize_attempts = 3;
   // Carried hypotheses (look-alike starts): an arrival candidate is predicted by an earlier one
@@ -88,7 +83,6 @@ struct NavState {
   bool awaiting = false;
   bool with_prior = false;
   int attempts = 0;           // short moves / re-localizations so far
-  int approaches = 0;         // re-approaches of the current link's place (confirm_radius_m)
   // Ambiguity at the start: the candidates and the pose (odometry) they were seen at.
   std::array<recognition::Candidate, recognition::kMaxCandidates> candidates{};
   int candidate_count = 0;

@@ -114,7 +114,6 @@ std::uint64_t Controller::state_hash() const {
   h.add(nav_.candidate_count);
   h.add(nav_.rejections_in_row);
   h.add(nav_.hypothesis);
-  h.add(nav_.approaches);
   h.add(nav_.candidates_at.x);
   h.add(nav_.candidates_at.y);
   h.add(nav_.candidates_at.theta);

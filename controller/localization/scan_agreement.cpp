@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <initializer_list>
 
 #include "hal/rng.hpp"
 
@@ -17,8 +16,6 @@ void check(const ScanAgreementOptions& o, const base::OptionCheck& c) {
   c.range("miss_weight", o.miss_weight, 0.0, 1.0);
   c.range("window_s", o.window_s, 0.1, 600.0);
   c.range("min_rays", o.min_rays, 1.0, 1e6);
-  c.range("recent_window_s", o.recent_window_s, 0.1, 600.0);
-  c.range("recent_min_rays", o.recent_min_rays, 1.0, 1e6);
   c.require(o.lost_fraction > 0.0 && o.lost_fraction < 1.0, "lost_fraction", "must be in (0, 1)");
 }
 
@@ -26,17 +23,14 @@ ScanAgreement::ScanAgreement(const ScanAgreementOptions& options, const hal::Rob
     : opt_(base::validate(options, "localization option scan_agreement")), robot_(robot) {}
 
 void ScanAgreement::reset() {
-  slow_ = recent_ = Counts{};
+  agree_ = through_ = miss_ = 0.0;
   started_ = false;
 }
 
-void ScanAgreement::decay(Counts* c, double k) { c->agree *= k, c->through *= k, c->miss *= k; }
-
 void ScanAgreement::decay(std::uint64_t now_us) {
   if (started_ && now_us > last_us_) {
-    const double dt = static_cast<double>(now_us - last_us_) * 1e-6;
-    decay(&slow_, std::exp(-dt / opt_.window_s));
-    decay(&recent_, std::exp(-dt / opt_.recent_window_s));
+    const double k = std::exp(-static_cast<double>(now_us - last_us_) * 1e-6 / opt_.window_s);
+    agree_ *= k, through_ *= k, miss_ *= k;
   }
   started_ = true;
   last_us_ = now_us;
@@ -83,36 +77,28 @@ void ScanAgreement::add(const hal::SensorFrame& f, const hal::Pose2& pose, const
     const double r = f.laser_range_m[static_cast<std::size_t>(k)];
     if (r < opt_.min_range_m || r < robot_.laser.min_range_m) continue;
     switch (judge(room, o, heading + robot_.laser_angle(k), r)) {
-      case Verdict::kAgree: slow_.agree += 1.0, recent_.agree += 1.0; break;
-      case Verdict::kThrough: slow_.through += 1.0, recent_.through += 1.0; break;
-      case Verdict::kMiss: slow_.miss += 1.0, recent_.miss += 1.0; break;
+      case Verdict::kAgree: agree_ += 1.0; break;
+      case Verdict::kThrough: through_ += 1.0; break;
+      case Verdict::kMiss: miss_ += 1.0; break;
       case Verdict::kNone: break;
     }
   }
 }
 
-double ScanAgreement::disagreement(const Counts& c) const {
-  const double n = c.judged();
-  return n > 0.0 ? (c.through + opt_.miss_weight * c.miss) / n : 0.0;
+double ScanAgreement::disagreement() const {
+  const double n = judged();
+  return n > 0.0 ? (through_ + opt_.miss_weight * miss_) / n : 0.0;
 }
-
-double ScanAgreement::disagreement() const { return disagreement(slow_); }
 
 bool ScanAgreement::lost() const {
-  return opt_.enabled && slow_.judged() >= opt_.min_rays && disagreement(slow_) > opt_.lost_fraction;
-}
-
-bool ScanAgreement::lost_recently() const {
-  return opt_.enabled && recent_.judged() >= opt_.recent_min_rays && disagreement(recent_) > opt_.lost_fraction;
+  return opt_.enabled && judged() >= opt_.min_rays && disagreement() > opt_.lost_fraction;
 }
 
 std::uint64_t ScanAgreement::state_hash() const {
   hal::Fnv1a h;
-  for (const Counts* c : {&slow_, &recent_}) {
-    h.add(c->agree);
-    h.add(c->through);
-    h.add(c->miss);
-  }
+  h.add(agree_);
+  h.add(through_);
+  h.add(miss_);
   h.add(static_cast<double>(last_us_));
   return h.value();
 }

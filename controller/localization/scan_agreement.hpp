@@ -32,10 +32,6 @@ struct ScanAgreementOptions {
   double window_s = 6.0;          // the counts' time constant (the turret turns in 4 s)
   double min_rays = 60.0;         // judged rays (decayed) before an answer
   double lost_fraction = 0.6;     // disagreement above this: lost
-  // A second, quick window for the moment an answer is to be adopted: a robot carried off a
-  // second or two before a confirmation's answer is not yet lost over window_s.
-  double recent_window_s = 1.5;
-  double recent_min_rays = 30.0;
 };
 
 void check(const ScanAgreementOptions& o, const base::OptionCheck& c);
@@ -48,11 +44,9 @@ class ScanAgreement {
   void add(const hal::SensorFrame& f, const hal::Pose2& pose, const grid::EvidenceGrid& room);
   // Forgets everything (a new pose from recognition, another room).
   void reset();
-  double judged() const { return slow_.judged(); }
+  double judged() const { return agree_ + through_ + miss_; }
   double disagreement() const;
   bool lost() const;
-  // The same test over recent_window_s.
-  bool lost_recently() const;
   const ScanAgreementOptions& options() const { return opt_; }
   std::uint64_t state_hash() const;
 
@@ -64,13 +58,7 @@ class ScanAgreement {
 
   ScanAgreementOptions opt_;
   hal::RobotConfig robot_;
-  struct Counts {
-    double agree = 0.0, through = 0.0, miss = 0.0;
-    double judged() const { return agree + through + miss; }
-  };
-  static void decay(Counts* c, double k);
-  double disagreement(const Counts& c) const;
-  Counts slow_, recent_;
+  double agree_ = 0.0, through_ = 0.0, miss_ = 0.0;
   std::uint64_t last_us_ = 0;
   bool started_ = false;
 };

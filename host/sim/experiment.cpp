@@ -1,6 +1,8 @@
 #include "host/sim/experiment.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -293,6 +295,9 @@ void run_task(Run& r, TaskRecord& t, ContactWatch& contacts) {
   while (!watch.finished && r.sim.now_us() - t0 < limit) {
     r.loop.step(sink);
     contacts.step(r.sim);
+    if (std::getenv("MAG_SCANDBG") && r.ctl.snapshot().ticks % 10 == 0 && r.ctl.snapshot().nav_phase == core::NavPhase::kTraversing)
+      std::fprintf(stderr, "SCAN %d %.1f %d %.3f %.0f\n", t.index, static_cast<double>(r.sim.now_us() - t0) * 1e-6,
+                   kidnapped ? 1 : 0, r.ctl.snapshot().scan_disagreement, r.ctl.snapshot().scan_rays);
     if (!kidnapped && r.o.kidnap_at_s >= 0 && static_cast<double>(r.sim.now_us() - t0) * 1e-6 >= r.o.kidnap_at_s) {
       kidnapped = true;
       kidnap(r, rng);
