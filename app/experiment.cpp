@@ -30,12 +30,10 @@ struct ExperimentArgs {
   std::string csv;
 };
 
-// Median over the tasks that have the figure; with succeeded_only, over the arrived tasks only
-// (a failed task's path ends wherever it stopped, so its ratio says nothing about the route).
-double median_of(const ExperimentResult& r, double TaskRecord::*field, bool succeeded_only = false) {
+double median_of(const ExperimentResult& r, double TaskRecord::*field) {
   std::vector<double> v;
   for (const TaskRecord& t : r.tasks)
-    if (t.*field >= 0 && (t.succeeded || !succeeded_only)) v.push_back(t.*field);
+    if (t.*field >= 0) v.push_back(t.*field);
   return host::summarize(v).median;
 }
 
@@ -75,8 +73,7 @@ void print_summary(const ExperimentArgs& a, const ExperimentResult& r) {
          fixed(median_of(r, &TaskRecord::arrival_err_in), 1) + " / " + fixed(median_of(r, &TaskRecord::arrival_err_deg), 1),
          "6 in / 1 deg, 10 in / 4 deg (localization)"});
   t.row({"distance from the goal place's centre, median in", fixed(median_of(r, &TaskRecord::arrival_offset_in), 1), "-"});
-  t.row({"path / shortest collision-free route, median of arrived tasks",
-         fixed(median_of(r, &TaskRecord::path_ratio, true), 2), "-"});
+  t.row({"path / shortest collision-free route, median", fixed(median_of(r, &TaskRecord::path_ratio), 2), "-"});
   t.row({"contacts with walls, furniture or people", std::to_string(r.collisions()), "none reported"});
   if (!r.blocked_links.empty())
     t.row({"failed attempts on the blocked link before re-routing", std::to_string(r.attempts_before_reroute), "-"});
@@ -114,7 +111,7 @@ void write_json(const ExperimentArgs& a, const ExperimentResult& r) {
                 {"collisions", r.collisions()},
                 {"recognition_err_in_median", median_of(r, &TaskRecord::start_err_in)},
                 {"arrival_err_in_median", median_of(r, &TaskRecord::arrival_err_in)},
-                {"path_ratio_median", median_of(r, &TaskRecord::path_ratio, true)}, {"per_task", per_task},
+                {"path_ratio_median", median_of(r, &TaskRecord::path_ratio)}, {"per_task", per_task},
                 {"link_changes", changes}};
   if (!a.o.block.empty()) {
     toml::array links;

@@ -35,7 +35,6 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
                   options.grid.width, options.grid.height),
       localizer_(options.localization, options.short_term_grids, options.grid,
                  options.room_grid().width * options.room_grid().height, robot),
-      scan_agreement_(options.localization.scan_agreement, robot),
       network_(options.navigation.network, options.max_places, options.max_links),
       driver_(options.navigation, robot) {}
 
@@ -258,7 +257,6 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
   const RoomId room = snap_.active_room;
   if (!room.valid() || !map_.room(room).mapped) return;  // no room grid to register on
   localizer_.fuse(odometry_.state(), frame);
-  scan_agreement_.add(frame, odometry_.state().pose, map_.room(room).grid);
   // One encoder definition per period: a command's definition this tick goes first.
   if (out.define_position || out.define_angle) return;
   // Registration is the only job while driving, so it may spend the whole tick budget.
@@ -276,13 +274,6 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
   localizer_.corrected(after * before.inverse(), before);
   learn_translation_scale(before, after);
   emit(0, Severity::kInfo, PoseCorrected{before, after, std::hypot(after.x - before.x, after.y - before.y), r});
-}
-
-void Controller::judge_scan(const hal::SensorFrame& frame) {
-  // A navigation's sweep and recognition: the laser still judged at the pose (a robot
-  // carried off while it stood).
-  if (navigating() && snap_.active_room.valid() && map_.room(snap_.active_room).mapped)
-    scan_agreement_.add(frame, odometry_.state().pose, map_.room(snap_.active_room).grid);
 }
 
 void Controller::learn_translation_scale(const hal::Pose2& before, const hal::Pose2& after) {
@@ -322,10 +313,8 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   motion::Velocities v;
   if (snap_.activity == Activity::kSweeping) {
     step_sweep(frame, &v);
-    judge_scan(frame);
   } else if (snap_.activity == Activity::kRecognizing) {
     step_recognition(out);
-    judge_scan(frame);
   } else if (snap_.activity == Activity::kStretch) {
     // The base keeps to its goal, if it has one; localization waits as it does for a sweep.
     step_motion(frame, &v);
@@ -354,8 +343,6 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
   snap_.short_term_grids_live = localizer_.live_grids();
   snap_.registrations_accepted = localizer_.stats().accepted;
   snap_.registrations_rejected = localizer_.stats().rejected;
-  snap_.scan_disagreement = scan_agreement_.disagreement();
-  snap_.scan_rays = scan_agreement_.judged();
   snap_.similarity_pending = similarity_.pending();
   snap_.nav_phase = nav_.phase;
   snap_.nav_goal = nav_.goal;

@@ -70,9 +70,6 @@ struct Snapshot {
   // Continuous localization (paper 2.4).
   std::uint64_t registrations_accepted = 0;
   std::uint64_t registrations_rejected = 0;
-  // The laser against the active room grid at the pose (ScanAgreement): disagreement, rays.
-  double scan_disagreement = 0.0;
-  double scan_rays = 0.0;
   int short_term_grids_live = 0;
   double translation_scale = 1.0;  // the encoders' translation scale learned so far
   // Look-alike places: comparisons of place grids still to make (recognition asks for a
@@ -157,15 +154,6 @@ class Controller {
   void nav_link_failed(LinkFailure why, bool penalize);
   void nav_short_move(NavPhase after);
   void nav_lost(LostReason why);
-  bool nav_scan_lost() const;
-  void judge_scan(const hal::SensorFrame& frame);
-  bool nav_predicts(const recognition::Candidate& c) const;
-  int nav_consistent(const recognition::RecognitionResult& r,
-                     std::array<recognition::Candidate, recognition::kMaxCandidates>* kept) const;
-  void nav_hypothesize(const recognition::RecognitionResult& r, const recognition::Candidate& best,
-                       hal::CommandFrame& out);
-  void nav_hypothesis_arrival(const recognition::RecognitionResult& r, hal::CommandFrame& out);
-  hal::Pose2 nav_pinned_pose(const recognition::RecognitionResult& r) const;
   void nav_learn(int count);
   void nav_finish(NavOutcome outcome);
   std::optional<hal::Vec2> place_in_active(PlaceId p) const;
@@ -210,7 +198,6 @@ class Controller {
   recognition::Recognizer recognizer_;
   recognition::SimilarityJob similarity_;
   localization::Localizer localizer_;
-  localization::ScanAgreement scan_agreement_;  // the laser against the room grid at the pose
   struct {
     double distance = 0.0;  // odometry distance at the last accepted correction
     hal::Vec2 position;     // and the corrected position then

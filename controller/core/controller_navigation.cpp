@@ -24,9 +24,6 @@ void check(const ExecutiveOptions& o, const base::OptionCheck& c) {
   c.range("short_moves", o.short_moves, 0, 20);
   c.range("relocalize_attempts", o.relocalize_attempts, 1, 20);
   c.range("max_replans", o.max_replans, 0, 1000);
-  c.range("hypothesis_tolerance_m", o.hypothesis_tolerance_m, 0.01, 10.0);
-  c.range("hypothesis_tolerance_per_m", o.hypothesis_tolerance_per_m, 0.0, 1.0);
-  c.range("hypothesis_tolerance_rad", o.hypothesis_tolerance_rad, 0.01, 3.2);
   c.range("room_switch_fraction", o.room_switch_fraction, 0.0, 1.0);
 }
 
@@ -125,7 +122,6 @@ void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in
   if (room_changed) emit(nav_.command_id, Severity::kInfo, RoomChanged{room});
   nav_.current = place;
   nav_.rejections_in_row = 0;
-  scan_agreement_.reset();
   emit(nav_.command_id, Severity::kInfo, Localized{place, global, resolved, nav_.hypothesis});
 }
 
@@ -144,7 +140,9 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
   if (look_alike || nav_.attempts >= opt_.executive.short_moves) {
     if (r.status != RecognitionStatus::kAmbiguous || r.candidate_count == 0) return nav_finish(NavOutcome::kNotRecognized);
     // Context: drive the first link from the best candidate and recognize its arrival globally.
-    nav_hypothesize(r, r.candidates[0], out);
+    const recognition::Candidate& best = r.candidates[0];
+    nav_.hypothesis = true;
+    nav_adopt(best.place, best.room, best.pose_in_room, out, true, false);
     return nav_plan();
   }
   // Never a guess: move a little and look again, keeping the candidates for the next answer.
@@ -154,55 +152,26 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
   nav_short_move(NavPhase::kRecognizingStart);
 }
 
-bool Controller::nav_predicts(const recognition::Candidate& c) const {
-  // Some earlier candidate, moved by the odometry since, lands on c (rooms joined by the map).
-  // The last sweep's frame is in the odometry frame as it is now (nothing redefines the pose
-  // between a sweep and its answer).
-  const hal::Pose2 moved = nav_.candidates_at.inverse() * sweep_frame_;
-  const double driven = std::max(0.0, odometry_.state().distance_m - nav_.candidates_distance_m);
-  const double tol = opt_.executive.hypothesis_tolerance_m + opt_.executive.hypothesis_tolerance_per_m * driven;
-  for (int i = 0; i < nav_.candidate_count; ++i) {
-    const recognition::Candidate& e = nav_.candidates[static_cast<std::size_t>(i)];
-    const auto t = map_.transform_between(e.room, c.room);
-    if (!t) continue;
-    const hal::Pose2 predicted = *t * (e.pose_in_room * moved);
-    if ((predicted.translation() - c.pose_in_room.translation()).norm() < tol &&
-        std::abs(hal::wrap_angle(predicted.theta - c.pose_in_room.theta)) < opt_.executive.hypothesis_tolerance_rad)
-      return true;
-  }
-  return false;
-}
-
-int Controller::nav_consistent(const recognition::RecognitionResult& r,
-                               std::array<recognition::Candidate, recognition::kMaxCandidates>* kept) const {
-  int n = 0;
-  for (int j = 0; j < r.candidate_count; ++j) {
-    const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
-    if (nav_predicts(c)) (*kept)[static_cast<std::size_t>(n++)] = c;
-  }
-  return n;
-}
-
 bool Controller::nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const {
   // Each earlier candidate predicts where the robot is now (its pose then, moved by odometry
   // since); exactly one new candidate consistent with some prediction settles it.
   if (nav_.candidate_count == 0) return false;
-  std::array<recognition::Candidate, recognition::kMaxCandidates> kept{};
-  if (nav_consistent(r, &kept) != 1) return false;
-  *found = kept[0];
-  return true;
-}
-
-void Controller::nav_hypothesize(const recognition::RecognitionResult& r, const recognition::Candidate& best,
-                                 hal::CommandFrame& out) {
-  // Drive on from the best candidate as a hypothesis, carrying all of r's candidates.
-  nav_.candidate_count = r.candidate_count;
-  for (int i = 0; i < r.candidate_count; ++i) nav_.candidates[static_cast<std::size_t>(i)] = r.candidates[static_cast<std::size_t>(i)];
-  nav_.hypothesis = true;
-  nav_adopt(best.place, best.room, best.pose_in_room, out, true, false);
-  // The sweep's pose in the odometry frame just defined: the best candidate's.
-  nav_.candidates_at = best.pose_in_room;
-  nav_.candidates_distance_m = odometry_.state().distance_m;
+  const hal::Pose2 moved = nav_.candidates_at.inverse() * sweep_frame_;
+  int consistent = 0;
+  for (int j = 0; j < r.candidate_count; ++j) {
+    const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
+    for (int i = 0; i < nav_.candidate_count; ++i) {
+      const recognition::Candidate& e = nav_.candidates[static_cast<std::size_t>(i)];
+      if (e.room != c.room) continue;
+      const hal::Pose2 predicted = e.pose_in_room * moved;
+      if ((predicted.translation() - c.pose_in_room.translation()).norm() < 0.4 &&
+          std::abs(hal::wrap_angle(predicted.theta - c.pose_in_room.theta)) < 0.3) {
+        if (consistent++ == 0 || found->place == c.place) *found = c;
+        break;
+      }
+    }
+  }
+  return consistent == 1;
 }
 
 void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
@@ -214,13 +183,10 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
       nav_adopt(r.place, r.room, r.pose_in_room, out, true, true);
       return nav_plan();
     }
-    if (!recognized(r)) return nav_hypothesis_arrival(r, out);
-  }
-  if (recognized(r) && nav_.with_prior && nav_scan_lost()) {
-    // The sweep's laser disagreed with the room at the pose: the prior (and so the answer
-    // it chose) is not to be trusted.
-    nav_link_failed(LinkFailure::kLost, false);
-    return nav_lost(LostReason::kScanDisagreement);
+    if (!recognized(r)) {
+      nav_link_failed(LinkFailure::kNotConfirmed, false);
+      return nav_lost(LostReason::kDisagreement);
+    }
   }
   if (recognized(r) && r.place == nav_.target) {
     const int n = network_.record(map_, nav_.link, true, snap_.timestamp_us, changes_.data(),
@@ -230,7 +196,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
                        static_cast<double>(snap_.timestamp_us - nav_.leg_started_us) * 1e-6});
     nav_learn(n);
     ++nav_.links_done;
-    nav_adopt(r.place, r.room, nav_pinned_pose(r), out, !nav_.with_prior, r.resolved_by_prior);
+    nav_adopt(r.place, r.room, r.pose_in_room, out, !nav_.with_prior, r.resolved_by_prior);
     if (nav_.current == nav_.goal) return nav_finish(NavOutcome::kArrived);
     ++nav_.route_index;
     if (nav_.route_index >= nav_.route.count) return nav_plan();
@@ -241,44 +207,9 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
   nav_lost(LostReason::kDisagreement);
 }
 
-void Controller::nav_hypothesis_arrival(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
-  // Look-alikes again: keep the arrival candidates some start candidate predicts. One left
-  // settles it; several: drive on from the best of them, carrying them; none: lost.
-  std::array<recognition::Candidate, recognition::kMaxCandidates> kept{};
-  const int n = r.status == recognition::RecognitionStatus::kAmbiguous ? nav_consistent(r, &kept) : 0;
-  if (n == 0) {
-    nav_link_failed(LinkFailure::kNotConfirmed, false);
-    return nav_lost(LostReason::kDisagreement);
-  }
-  if (n == 1) {
-    nav_.candidate_count = 0;
-    nav_adopt(kept[0].place, kept[0].room, kept[0].pose_in_room, out, true, true);
-    return nav_plan();
-  }
-  recognition::RecognitionResult carried = r;
-  carried.candidate_count = n;
-  carried.candidates = kept;
-  nav_hypothesize(carried, kept[0], out);
-  nav_plan();
-}
-
-hal::Pose2 Controller::nav_pinned_pose(const recognition::RecognitionResult& r) const {
-  // An answer with the pose prior that slides along an axis (a corridor: flat further than
-  // the arrival tolerance) pins the place, the heading and the position across that axis;
-  // along it the odometry (the prior) is kept, as registration does with a flat axis.
-  const recognition::PoseUncertainty& u = r.uncertainty;
-  if (!nav_.with_prior || !u.valid || !u.flat || u.major_m <= opt_.executive.arrive_m) return r.pose_in_room;
-  const auto t = map_.transform_between(snap_.active_room, r.room);
-  if (!t) return r.pose_in_room;
-  const hal::Vec2 odo = (*t * sweep_frame_).translation();
-  const hal::Vec2 a{std::cos(u.major_direction_rad), std::sin(u.major_direction_rad)};
-  const double along = (odo.x - r.pose_in_room.x) * a.x + (odo.y - r.pose_in_room.y) * a.y;
-  return {r.pose_in_room.x + along * a.x, r.pose_in_room.y + along * a.y, r.pose_in_room.theta};
-}
-
 void Controller::nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
-  if (recognized(r) && !(nav_.with_prior && nav_scan_lost())) {
-    nav_adopt(r.place, r.room, nav_pinned_pose(r), out, !nav_.with_prior, r.resolved_by_prior);
+  if (recognized(r)) {
+    nav_adopt(r.place, r.room, r.pose_in_room, out, !nav_.with_prior, r.resolved_by_prior);
     return nav_plan();
   }
   if (nav_.with_prior) return nav_recognize(false);  // without the prior: wherever it is
@@ -363,12 +294,6 @@ void Controller::nav_lost(LostReason why) {
   nav_recognize(false);
 }
 
-bool Controller::nav_scan_lost() const {
-  // The laser has disagreed with the active room grid at the pose for seconds (after the
-  // room switch the grid is the target room's).
-  return scan_agreement_.lost();
-}
-
 void Controller::nav_link_failed(LinkFailure why, bool penalize) {
   ++nav_.failures;
   emit(nav_.command_id, Severity::kWarning,
@@ -388,7 +313,6 @@ void Controller::nav_switch_room(hal::CommandFrame& out) {
   report_definition(define_pose(*t * before, out), nav_.command_id, PoseSource::kRoomChange);
   nav_.from = t->apply(nav_.from);
   nav_.to = t->apply(nav_.to);
-  nav_.candidates_at = *t * nav_.candidates_at;  // carried hypotheses: the motion stays relative
   emit(nav_.command_id, Severity::kInfo, RoomChanged{nav_.target_room});
 }
 
@@ -404,10 +328,6 @@ void Controller::nav_drive(const hal::SensorFrame& frame, hal::CommandFrame& out
   if (nav_.phase == NavPhase::kTraversing && nav_.rejections_in_row >= opt_.executive.lost_rejections) {
     nav_link_failed(LinkFailure::kLost, false);  // being lost is not the link's fault
     return nav_lost(LostReason::kRegistrations);
-  }
-  if (nav_.phase == NavPhase::kTraversing && nav_scan_lost()) {
-    nav_link_failed(LinkFailure::kLost, false);
-    return nav_lost(LostReason::kScanDisagreement);
   }
   if (elapsed > nav_.leg_limit_s) return nav_leg_done(false, LinkFailure::kTimedOut, out);
   if (static_cast<double>(snap_.timestamp_us - nav_.best_us) * 1e-6 > opt_.executive.no_progress_s)

@@ -42,12 +42,6 @@ struct ExecutiveOptions {
   int short_moves = 2;
   // Re-localization attempts (short moves between) before giving up.
   int relocalize_attempts = 3;
-  // Carried hypotheses (look-alike starts): an arrival candidate is predicted by an earlier one
-  // moved by the odometry when within these (the translation's grows with the way driven:
-  // odometry drifts a few per cent).
-  double hypothesis_tolerance_m = 0.4;
-  double hypothesis_tolerance_per_m = 0.1;
-  double hypothesis_tolerance_rad = 0.3;
   // Re-plans in one navigation before giving up.
   int max_replans = 12;
   // Share of a link between rooms after which the next room's grid becomes active.
@@ -86,16 +80,12 @@ struct NavState {
   // Ambiguity at the start: the candidates and the pose (odometry) they were seen at.
   std::array<recognition::Candidate, recognition::kMaxCandidates> candidates{};
   int candidate_count = 0;
-  hal::Pose2 candidates_at;     // odometry pose of the sweep they were seen at (moved with room changes)
-  double candidates_distance_m = 0.0;  // odometry distance then
+  hal::Pose2 candidates_at;
   NavPhase after_move = NavPhase::kRecognizingStart;  // what the short move serves
   int rejections_in_row = 0;  // registrations rejected since the last accepted one
   // The start is a hypothesis: look-alike places a short move cannot tell apart. The first
   // link is driven from the best candidate and its arrival recognized globally; only a
-  // recognized arrival, or exactly one arrival candidate that some start candidate moved by
-  // the odometry predicts, settles where the robot started, and nothing is learned before.
-  // The candidates (up to kMaxCandidates) are carried through each such traversal; arrival
-  // candidates no earlier one predicts are dropped.
+  // recognized arrival settles where the robot started, and nothing is learned before.
   bool hypothesis = false;
 };
 

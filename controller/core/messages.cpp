@@ -118,7 +118,6 @@ const char* to_string(LostReason r) {
     case LostReason::kRegistrations: return "registrations rejected";
     case LostReason::kDisagreement: return "arrival disagreed";
     case LostReason::kOperator: return "operator";
-    case LostReason::kScanDisagreement: return "laser disagreed with the room";
   }
   return "?";
 }

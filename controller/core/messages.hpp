@@ -341,7 +341,6 @@ enum class LostReason : std::uint8_t {
   kRegistrations,   // localization rejected registrations lost_rejections times in a row
   kDisagreement,    // an arrival's recognition disagreed with the expected place
   kOperator,        // RecognizeNow
-  kScanDisagreement,  // the laser kept disagreeing with the room grid at the pose (ScanAgreement)
 };
 const char* to_string(LostReason r);
 // The executive believes the robot lost: it stops and recognizes globally.

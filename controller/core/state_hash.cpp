@@ -114,10 +114,6 @@ std::uint64_t Controller::state_hash() const {
   h.add(nav_.candidate_count);
   h.add(nav_.rejections_in_row);
   h.add(nav_.hypothesis);
-  h.add(nav_.candidates_at.x);
-  h.add(nav_.candidates_at.y);
-  h.add(nav_.candidates_at.theta);
-  h.add(nav_.candidates_distance_m);
   h.add(recognition_finished_);
   h.add(network_.state_hash());
   h.add(driver_.state_hash());
@@ -125,7 +121,6 @@ std::uint64_t Controller::state_hash() const {
   h.add(map_.state_hash());
   h.add(scratch_grid_.state_hash());
   h.add(localizer_.state_hash());
-  h.add(scan_agreement_.state_hash());
   // What is waiting: the commands queued for the next tick, the events not yet drained.
   h.add(inbox_.size());
   for (std::size_t i = 0; i < inbox_.size(); ++i) add(h, inbox_[i]);

@@ -19,7 +19,6 @@ void check(const LocalizerOptions& o, const base::OptionCheck& c) {
   c.range("recovery_after", o.recovery_after, 0, 1 << 20);
   c.require(o.maturity_m > 0.05 && o.maturity_m < 100.0, "maturity_m", "must be in (0.05, 100)");
   c.nested("registration", o.registration);
-  c.nested("scan_agreement", o.scan_agreement);
   c.nested("adaptation", o.adaptation);
 }
 

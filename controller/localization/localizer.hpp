@@ -17,7 +17,6 @@
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/localization/map_adapter.hpp"
 #include "controller/localization/registration.hpp"
-#include "controller/localization/scan_agreement.hpp"
 #include "controller/motion/odometry.hpp"
 #include "hal/frames.hpp"
 #include "hal/robot_config.hpp"
@@ -34,9 +33,6 @@ struct LocalizerOptions {
   bool enabled = true;                // build and register short-term grids while driving
   double maturity_m = base::inches(96);  // travel after which a grid is registered (paper 2.4)
   RegistrationOptions registration;   // search bounds and acceptance thresholds
-  // The laser against the room grid at the odometry pose, every frame: a robot that is not
-  // where it believes is told within seconds (scan_agreement.hpp).
-  ScanAgreementOptions scan_agreement;
   // Registrations rejected in a row (weak, ambiguous or failed) after which the next one
   // searches the recovery bounds (RegistrationOptions::recovery_climb); 0: never.
   int recovery_after = 3;
