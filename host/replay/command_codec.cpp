@@ -104,8 +104,11 @@ core::CommandBody body(ByteReader& r, std::uint8_t type) {
       m.confidence = r.f64("confidence");
       return m;
     }
+    case core::CommandType::kNavigateTo: return core::NavigateTo{name(r)};
+    case core::CommandType::kCancelNavigation: return core::CancelNavigation{};
+    case core::CommandType::kRecognizeNow: return core::RecognizeNow{};
   }
-  r.fail("command type", "is " + std::to_string(type) + ", not one of the 9 commands (0 to 8)");
+  r.fail("command type", "is " + std::to_string(type) + ", not one of the 12 commands (0 to 11)");
 }
 
 }  // namespace
@@ -146,6 +149,8 @@ void encode(ByteWriter& w, const core::Command& c) {
           put(w, m.from);
           put(w, m.to);
           w.f64(m.confidence);
+        } else if constexpr (std::is_same_v<T, core::NavigateTo>) {
+          put(w, m.place);
         }
       },
       c.body);
