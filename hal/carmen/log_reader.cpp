@@ -1,6 +1,7 @@
 // Reading CARMEN logs line by line (zlib for gzip and plain files alike).
 #include "hal/carmen/log_reader.hpp"
 
+#include <unistd.h>
 #include <zlib.h>
 
 #include <charconv>
@@ -162,9 +163,13 @@ struct LogReader::Gz {
 };
 
 LogReader::LogReader(const std::string& path) : path_(path), gz_(std::make_unique<Gz>()) {
-  io::require_input_file(path, io::kMaxCarmenLogBytes, "CARMEN log");
-  gz_->file = gzopen(path.c_str(), "rb");
-  if (!gz_->file) throw ConfigError(path, 0, "cannot open the log");
+  // zlib reads the descriptor that was checked, not the path a second time.
+  const int fd = io::open_input_file(path, io::kMaxCarmenLogBytes, "CARMEN log");
+  gz_->file = gzdopen(fd, "rb");
+  if (!gz_->file) {
+    ::close(fd);
+    throw ConfigError(path, 0, "cannot open the log");
+  }
 }
 
 LogReader::~LogReader() = default;

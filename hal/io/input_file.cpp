@@ -69,9 +69,10 @@ Fd open_input(const std::string& path, std::uint64_t max_bytes, const std::strin
 
 }  // namespace
 
-void require_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
+int open_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what) {
   std::uint64_t size = 0;
-  open_input(path, max_bytes, std::string(what), &size);
+  Fd f = open_input(path, max_bytes, std::string(what), &size);
+  return std::exchange(f.fd, -1);
 }
 
 std::string read_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what) {

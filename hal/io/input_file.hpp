@@ -34,9 +34,10 @@ inline constexpr std::uint64_t kMaxCarmenLogBytes = 1024 * kMiB;
 // A line of a CARMEN log: a 1081-beam scan is about 10 KiB.
 inline constexpr std::uint64_t kMaxCarmenLineBytes = 1 * kMiB;
 
-// Throws InputFileError naming the file, as read_input_file does, when path cannot be
-// opened, is not a regular file or is larger than max_bytes: for readers that stream a file.
-void require_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what);
+// For readers that stream a file: the file opened for reading, a descriptor the caller owns,
+// after the checks read_input_file makes (InputFileError when path cannot be opened, is not a
+// regular file or is larger than max_bytes). Reading through it reads the file checked.
+int open_input_file(const std::string& path, std::uint64_t max_bytes, std::string_view what);
 
 // The whole file at path. Throws InputFileError naming the file when it cannot be opened, is
 // not a regular file, or is larger than max_bytes; `what` names it in the
