@@ -6,6 +6,7 @@
 #include <string>
 
 #include "hal/sim/body_contact.hpp"
+#include "hal/sim/fault_injector.hpp"
 #include "hal/sim/ir_sim.hpp"
 #include "hal/sim/laser_sim.hpp"
 #include "hal/sim/ray_index.hpp"
@@ -44,7 +45,8 @@ Simulator::Simulator(World world, hal::RobotConfig robot, SimConfig config, std:
       robot_(std::move(robot)),
       cfg_(config),
       rng_(seed),
-      sensor_rng_(seed ^ kSensorStream) {
+      sensor_rng_(seed ^ kSensorStream),
+      seed_(seed) {
   if (cfg_.physics_substeps < 1) throw std::invalid_argument("physics_substeps must be at least 1");
   if (robot_.base.radius_m <= 0.0) throw std::invalid_argument("robot base radius must be positive");
   taught_furniture_ = world_.furniture;
@@ -105,6 +107,15 @@ void Simulator::advance() {
     enc_turret_ = command_.define_turret_rad + part(enc_turret_, nomad::kRadPerDeg10);
     command_.define_angle = false;
   }
+  period();
+  // Frames lost on the way (a frame-missing fault): the robot runs on the last command.
+  for (int k = faults_ ? faults_->frames_lost(now_us_) : 0; k > 0; --k) {
+    ++stats_.frames_lost;
+    period();
+  }
+}
+
+void Simulator::period() {
   const double dt = robot_.period_s() / cfg_.physics_substeps;
   for (int k = 0; k < cfg_.physics_substeps; ++k) {
     step_people(dt);
@@ -113,10 +124,17 @@ void Simulator::advance() {
   now_us_ += robot_.period_us;
   ++sequence_;
   ++stats_.ticks;
+  const std::uint32_t before = bumpers_;
   bumpers_ = bumper_bits(scene(), truth_.pose.translation(), robot_.base.radius_m,
                          truth_.pose.theta, robot_.base.bumper_segments, kBumperTolerance);
   if (bumpers_) ++stats_.bumper_contacts;
+  if (bumpers_ && !before) ++stats_.collisions;
   sense();
+}
+
+void Simulator::inject_faults(const std::vector<Fault>& faults) {
+  faults_.reset();
+  if (!faults.empty()) faults_ = std::make_unique<FaultInjector>(faults, robot_, seed_, now_us_);
 }
 
 void Simulator::step_people(double dt) {
@@ -146,7 +164,9 @@ void Simulator::step_robot(double dt) {
   const double t_cmd = std::clamp(command_.turret_radps, -b.max_turret_radps, b.max_turret_radps);
   const Ramp v = ramp(truth_.translation_mps, v_cmd, b.max_translation_accel, dt);
   const Ramp w = ramp(truth_.steering_radps, w_cmd, b.max_steering_accel, dt);
-  const Ramp t = ramp(truth_.turret_radps, t_cmd, b.max_turret_accel, dt);
+  const Ramp t = faults_ && faults_->turret_stalled(now_us_)
+                     ? Ramp{}  // the turret's motor turns nothing
+                     : ramp(truth_.turret_radps, t_cmd, b.max_turret_accel, dt);
   // Ideal motion of this substep.
   const double ds = v.covered;
   const double dphi = w.covered;
@@ -165,6 +185,10 @@ void Simulator::step_robot(double dt) {
                        o.rotation_sigma_per_rad * o.rotation_sigma_per_rad * adphi;
     return dphi * (1.0 + o.rotation_scale) + o.rotation_drift * travelled + std::sqrt(var) * z_rot;
   };
+  if (faults_ && ads > 0.0) {
+    const double slip = faults_->travel_factor(now_us_);  // a burst of wheel slip
+    if (slip != 1.0) ds_true *= slip;
+  }
   double dphi_true = body_rotation(ds);
   const double mid = truth_.pose.theta + 0.5 * dphi_true;
   const Vec2 fwd = hal::unit(mid);
@@ -233,7 +257,14 @@ void Simulator::sense() {
   native_.steering_deg10 = nomad::wrap_deg10(nomad::radians_to_deg10(enc_steer_));
   native_.turret_deg10 = nomad::wrap_deg10(nomad::radians_to_deg10(enc_turret_));
   native_.bumpers = bumpers_;
-  frame_ = nomad::to_sensor_frame(native_);
+  if (!faults_) {
+    frame_ = nomad::to_sensor_frame(native_);
+    return;
+  }
+  faults_->readings(native_, now_us_);
+  hal::SensorFrame taken = nomad::to_sensor_frame(native_);
+  faults_->garble(taken, now_us_);
+  frame_ = hal::SensorFrame(faults_->deliver(taken, frame_, now_us_));
 }
 
 void Simulator::place_robot(const Pose2& pose, double turret_rad) {

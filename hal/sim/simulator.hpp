@@ -29,6 +29,7 @@
 #include "hal/nomad200_units.hpp"
 #include "hal/rng.hpp"
 #include "hal/robot_backend.hpp"
+#include "hal/sim/fault.hpp"
 #include "hal/sim/person_walker.hpp"
 #include "hal/sim/sim_config.hpp"
 #include "hal/sim/world.hpp"
@@ -39,6 +40,7 @@ class RayIndex;
 class SonarSim;
 class IrSim;
 class LaserSim;
+class FaultInjector;
 struct Scene;
 
 // The true state of the robot.
@@ -60,6 +62,8 @@ struct SimStats {
   std::uint64_t ir_readings = 0;
   std::uint64_t laser_readings = 0;    // laser rays
   std::uint64_t bumper_contacts = 0;   // periods that ended with a bumper pressed
+  std::uint64_t collisions = 0;        // contacts begun (a period in contact after one without)
+  std::uint64_t frames_lost = 0;       // periods run without a frame (frame-missing faults)
 };
 
 // Which kinds of sensor the simulator computes each period.
@@ -91,6 +95,10 @@ class Simulator final : public hal::RobotBackend {
   // Puts the furniture back as the world was taught (before any apply_layout).
   void reset_layout();
   void set_sensors(SensorSwitches s) { sensors_ = s; }
+  // Arms faults (docs/faults.md): their start times count from now. Replaces any armed
+  // before; an empty list removes them. Throws std::invalid_argument when a fault names a
+  // sensor the robot lacks.
+  void inject_faults(const std::vector<Fault>& faults);
 
   // Ground truth.
   const Truth& truth() const { return truth_; }
@@ -114,6 +122,7 @@ class Simulator final : public hal::RobotBackend {
   void rebuild_index();
   void step_people(double dt);
   void step_robot(double dt);
+  void period();
   void sense();
   Scene scene() const;
 
@@ -127,6 +136,8 @@ class Simulator final : public hal::RobotBackend {
   std::unique_ptr<SonarSim> sonar_;
   std::unique_ptr<IrSim> ir_;
   std::unique_ptr<LaserSim> laser_;
+  std::unique_ptr<FaultInjector> faults_;  // null: no faults armed
+  std::uint64_t seed_ = 0;
   Truth truth_;
   // Encoder state (ideal motion, encoder frame) in SI; quantised when reported.
   double enc_x_ = 0.0, enc_y_ = 0.0, enc_steer_ = 0.0, enc_turret_ = 0.0;

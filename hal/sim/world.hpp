@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hal/geometry.hpp"
+#include "hal/sim/fault.hpp"
 
 namespace magellan::hal::sim {
 
@@ -115,6 +116,8 @@ struct World {
   std::vector<Task> tasks;
   std::vector<Layout> layouts;
   std::vector<Vec2> tour;        // waypoints of the scripted route `magellan sim` drives
+  // Faults the hosts arm once the map is ready ([[fault]], docs/faults.md).
+  std::vector<Fault> faults;
   Pose2 start;                   // the robot's initial true pose
 
   const Room* find_room(std::string_view name) const;

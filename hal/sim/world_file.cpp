@@ -53,7 +53,7 @@ class Parser {
     const toml::table& root = r_.root();
     r_.only_keys(root, {"name", "description", "start", "tour", "wall", "furniture", "door",
                         "room", "place", "link", "viewpoint", "person", "task", "layout",
-                        "floor_plan"},
+                        "floor_plan", "fault"},
                  "the world file");
     w_.source = r_.source();
     w_.name = r_.name(root, "name", kMaxOtherNameLength);
@@ -71,6 +71,7 @@ class Parser {
     for (const toml::table* t : r_.tables(root, "person", false)) person(*t);
     for (const toml::table* t : r_.tables(root, "task", false)) task(*t);
     for (const toml::table* t : r_.tables(root, "layout", false)) layout(*t);
+    for (const toml::table* t : r_.tables(root, "fault", false)) fault(*t);
     w_.start = pose(root, "start");
     spot(root.get("start"), w_.start.translation(), nullptr, "the start pose");
     if (root.contains("tour")) tour(root);
@@ -348,6 +349,21 @@ class Parser {
                             num(kSpotClearance_m) + " m of place '" + p.name + "'");
     }
     w_.layouts.push_back(std::move(l));
+  }
+
+  // A fault to inject (docs/faults.md): its kind and its keys, as on the command line.
+  void fault(const toml::table& t) {
+    const std::string kind = r_.string(t, "kind");
+    std::vector<FaultParam> params;
+    for (const auto& [key, node] : t) {
+      if (key.str() == "kind") continue;
+      params.push_back({std::string(key.str()), r_.number_value(node, key.str())});
+    }
+    try {
+      w_.faults.push_back(make_fault(kind, params));
+    } catch (const std::invalid_argument& e) {
+      r_.fail(&t, std::string("[[fault]]: ") + e.what());
+    }
   }
 
   void tour(const toml::table& root) {
