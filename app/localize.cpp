@@ -12,6 +12,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/fault_options.hpp"
 #include "host/report.hpp"
 #include "host/sim/localization_run.hpp"
 
@@ -35,6 +36,7 @@ struct LocalizeArgs {
   std::string csv;
   std::string registrations;
   std::string db = "magellan.db";
+  std::vector<std::string> faults;
 };
 
 // Translation and heading error statistics of one run.
@@ -46,6 +48,15 @@ Errors errors_of(const LocalizationRun& r) {
   std::vector<double> t, h;
   for (const host::sim::Sample& s : r.samples) t.push_back(s.trans_err_m), h.push_back(std::abs(s.heading_err_deg));
   return {host::summarize(t), host::summarize(h)};
+}
+
+void print_failsafes(const std::vector<hal::sim::Fault>& faults, const LocalizationRun& cl,
+                     const LocalizationRun& dr) {
+  std::cout << "\nfaults injected: " << fault_list(faults) << '\n';
+  std::cout << "failsafes, continuous localization: " << cl.failsafes.summary() << "; collisions "
+            << cl.collisions << '\n';
+  std::cout << "failsafes, dead reckoning: " << dr.failsafes.summary() << "; collisions " << dr.collisions
+            << '\n';
 }
 
 void print(const LocalizeArgs& a, const hal::sim::World& world, const LocalizationRun& cl,
@@ -145,7 +156,8 @@ toml::table run_json(const LocalizationRun& r, const Errors& e) {
 }
 
 void write_json(const LocalizeArgs& a, const hal::sim::World& world, const LocalizationRun& cl,
-                const LocalizationRun& dr, const Errors& ce, const Errors& de) {
+                const LocalizationRun& dr, const Errors& ce, const Errors& de,
+                const std::vector<hal::sim::Fault>& faults) {
   toml::table j{{"world", world.name},
                 {"layout", a.layout.empty() ? std::string("taught") : a.layout},
                 {"adapt", a.adapt},
@@ -154,6 +166,11 @@ void write_json(const LocalizeArgs& a, const hal::sim::World& world, const Local
                 {"distance_m", a.distance_m},
                 {"cl", run_json(cl, ce)},
                 {"dead_reckoning", run_json(dr, de)}};
+  if (!faults.empty()) {  // a run without faults reports as it always did
+    j.insert("faults", faults_json(faults));
+    j["cl"].as_table()->insert("failsafes", failsafes_json(cl.failsafes, cl.collisions));
+    j["dead_reckoning"].as_table()->insert("failsafes", failsafes_json(dr.failsafes, dr.collisions));
+  }
   host::write_json(a.json, j);
   std::cout << "wrote " << a.json << '\n';
 }
@@ -166,15 +183,16 @@ void run_localize(const LocalizeArgs& a) {
   if (!a.layout.empty() && !world.find_layout(a.layout))
     throw std::runtime_error(world.source + ": no layout '" + a.layout + "'");
   host::sim::LocalizationRunOptions o{a.db, a.layout, true, a.adapt == "on", a.learn_scale == "on",
-                                      a.distance_m, a.seed};
+                                      a.distance_m, a.seed, faults_of(world, a.faults)};
   const LocalizationRun cl = host::sim::run_localization(world, o);
   o.localize = false;
   const LocalizationRun dr = host::sim::run_localization(world, o);
   const Errors ce = errors_of(cl), de = errors_of(dr);
   print(a, world, cl, dr, ce, de);
+  print_failsafes(o.faults, cl, dr);
   if (!a.csv.empty()) write_errors_csv(a.csv, cl, dr);
   if (!a.registrations.empty()) write_registrations_csv(a.registrations, cl);
-  if (!a.json.empty()) write_json(a, world, cl, dr, ce, de);
+  if (!a.json.empty()) write_json(a, world, cl, dr, ce, de, o.faults);
 }
 
 }  // namespace
@@ -208,6 +226,7 @@ void add_localize_command(CLI::App& app) {
                   "Write every registration of the continuous-localization run (status, score, "
                   "margin, agreement, the profile's leads over slides along x and y and over "
                   "turns, correction, the error before it) as CSV to this file");
+  add_fault_option(cmd, &args->faults);
   cmd->callback([args] { run_localize(*args); });
 }
 

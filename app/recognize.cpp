@@ -8,6 +8,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/fault_options.hpp"
 #include "hal/io/robot_config_file.hpp"
 #include "host/report.hpp"
 #include "host/sim/recognition_trials.hpp"
@@ -36,6 +37,7 @@ struct RecognizeArgs {
   std::string json;
   std::string csv;
   std::string db = "magellan.db";
+  std::vector<std::string> faults;
 };
 
 using host::sim::Outcome;
@@ -119,6 +121,7 @@ void print(const RecognizeArgs& a, const hal::sim::World& world, const host::sim
   out("ambiguous, right place among the candidates", f.count(Outcome::kAmbiguousWithTruth));
   out("ambiguous, right place not among them", f.count(Outcome::kAmbiguousWithoutTruth));
   out("unknown", f.count(Outcome::kUnknown));
+  if (f.count(Outcome::kSweepFailed) > 0) out("sweep failed (no answer)", f.count(Outcome::kSweepFailed));
   if (a.prior != "none") out("look-alikes resolved by the prior (of those, right place: " + std::to_string(f.resolved_right) + ")", f.resolved);
   std::cout << o.render() << '\n';
   std::cout << "best place right in " << f.best_right << " trials: error along the least certain axis within the reported half-width in "
@@ -128,7 +131,19 @@ void print(const RecognizeArgs& a, const hal::sim::World& world, const host::sim
             << " %), wrong place " << f.count(Outcome::kWrongPlace) << "\n";
 }
 
-void write_json(const RecognizeArgs& a, const hal::sim::World& world, const Figures& f) {
+// What the failsafes did over the trials, with the faults armed.
+struct FailsafeFigures {
+  std::vector<hal::sim::Fault> faults;
+  host::FailsafeTally tally;
+  std::uint64_t collisions = 0;
+};
+
+void print_failsafes(const Figures& f, const FailsafeFigures& fs) {
+  std::cout << "\nfaults injected: " << fault_list(fs.faults) << "\nfailsafes: " << fs.tally.summary()
+            << "; sweeps failed " << f.count(Outcome::kSweepFailed) << "; collisions " << fs.collisions << '\n';
+}
+
+void write_json(const RecognizeArgs& a, const hal::sim::World& world, const Figures& f, const FailsafeFigures& fs) {
   toml::table j{{"world", world.name},
                 {"mode", a.mode},
                 {"matcher", a.matcher},
@@ -156,6 +171,11 @@ void write_json(const RecognizeArgs& a, const hal::sim::World& world, const Figu
                 {"match_ms_median", f.match_ms.median},
                 {"evaluations_median", f.evaluations.median},
                 {"sweep_s_median", f.sweep_s.median}};
+  if (!fs.faults.empty()) {  // a run without faults reports as it always did
+    j.insert("faults", faults_json(fs.faults));
+    j.insert("sweep_failed", f.count(Outcome::kSweepFailed));
+    j.insert("failsafes", failsafes_json(fs.tally, fs.collisions));
+  }
   host::write_json(a.json, j);
   std::cout << "wrote " << a.json << '\n';
 }
@@ -206,6 +226,10 @@ void run_recognize(const RecognizeArgs& a) {
   // Run: the map, then the trials.
   const host::sim::TeachReport taught = host::sim::load_or_teach(a.db, simulator, loop);
   if (taught.loaded) std::cout << "loaded the taught map from " << a.db << '\n';
+  FailsafeFigures fs;
+  fs.faults = faults_of(world, a.faults);
+  simulator.inject_faults(fs.faults);
+  const std::uint64_t collisions_before = simulator.stats().collisions;
   std::vector<Trial> trials;
   {
     host::Progress progress("recognizing", static_cast<std::uint64_t>(a.trials));
@@ -215,14 +239,17 @@ void run_recognize(const RecognizeArgs& a) {
     o.offset_m = a.offset_m;
     o.seed = a.seed;
     o.pose_prior = a.prior == "odometry";
+    o.failsafes = &fs.tally;
     trials = host::sim::run_trials(simulator, loop, o,
                                    [&](int done) { progress.update(static_cast<std::uint64_t>(done)); });
   }
 
   // Report and write.
+  fs.collisions = simulator.stats().collisions - collisions_before;
   const Figures f = figures_of(trials);
   print(a, world, taught, f);
-  if (!a.json.empty()) write_json(a, world, f);
+  print_failsafes(f, fs);
+  if (!a.json.empty()) write_json(a, world, f, fs);
   if (!a.csv.empty()) write_csv(a.csv, trials);
 }
 
@@ -257,6 +284,7 @@ void add_recognize_command(CLI::App& app) {
   cmd->add_option("--db", args->db,
                   "Load the taught map from this database when it exists (else teach in memory)")
       ->capture_default_str();
+  add_fault_option(cmd, &args->faults);
   cmd->callback([args] { run_recognize(*args); });
 }
 

@@ -65,7 +65,30 @@ struct Describe {
     return text;
   }
   std::string operator()(const cc::RoomChanged& m) const { return "room " + room_name(map, m.room) + " active"; }
-  std::string operator()(const cc::SweepFailed&) const { return "the sweep did not complete"; }
+  std::string operator()(const cc::SweepFailed& m) const {
+    return std::string("the sweep did not complete: ") + to_string(m.reason);
+  }
+  std::string operator()(const cc::FrameRejected& m) const {
+    return std::string("frames not used: ") + to_string(m.reason);
+  }
+  std::string operator()(const cc::ReadingsDropped& m) const {
+    return format("readings dropped: %d sonar, %d IR%s", m.sonar, m.ir, m.laser_scan ? ", a laser scan" : "");
+  }
+  std::string operator()(const cc::FramesMissed& m) const {
+    return format("frames missed: %.2f s without one", static_cast<double>(m.gap_us) * 1e-6);
+  }
+  std::string operator()(const cc::InputStale& m) const {
+    return format("input stale for %.2f s: stopped", static_cast<double>(m.age_us) * 1e-6);
+  }
+  std::string operator()(const cc::InputRestored& m) const {
+    return format("input restored after %.2f s", static_cast<double>(m.stale_us) * 1e-6);
+  }
+  std::string operator()(const cc::SensorExcluded& m) const {
+    return format("%s %d..%d excluded: %s", to_string(m.kind), m.first, m.first + m.count - 1, to_string(m.fault));
+  }
+  std::string operator()(const cc::SensorRestored& m) const {
+    return format("%s %d..%d restored", to_string(m.kind), m.first, m.first + m.count - 1);
+  }
   std::string operator()(const cc::CommandRejected& m) const {
     return std::string(to_string(m.command)) + " refused: " + to_string(m.reason);
   }

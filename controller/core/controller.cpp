@@ -34,7 +34,13 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       similarity_(options.recognition.rotations, options.recognition.search.search, options.max_places,
                   options.grid.width, options.grid.height),
       localizer_(options.localization, options.short_term_grids, options.grid,
-                 options.room_grid().width * options.room_grid().height, robot) {}
+                 options.room_grid().width * options.room_grid().height, robot),
+      guard_(options.guard, robot),
+      health_(options.health, robot) {
+  // Readings of sensors judged faulty stay out of every grid.
+  fuser_.exclude(&health_.mask());
+  localizer_.exclude(&health_.mask());
+}
 
 void Controller::load(const std::function<void(map::WorldMap&)>& fill) {
   if (snap_.ticks > 0) throw std::logic_error("a map can only be loaded before the first tick");
@@ -292,12 +298,72 @@ void Controller::step_similarity() {
   if (done.valid()) emit(0, Severity::kInfo, PlaceSimilarityUpdated{done});
 }
 
-hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
+namespace {
+FrameFault fault_of(FrameVerdict v) {
+  switch (v) {
+    case FrameVerdict::kLate: return FrameFault::kLate;
+    case FrameVerdict::kNotFinite: return FrameFault::kNotFinite;
+    default: return FrameFault::kNotAdvancing;
+  }
+}
+}  // namespace
+
+void Controller::health_event(void* self, Severity severity, const EventBody& body) {
+  static_cast<Controller*>(self)->emit(0, severity, body);
+}
+
+hal::CommandFrame Controller::hold(FrameVerdict verdict, hal::CommandFrame& out) {
+  ++snap_.frames_rejected;
+  if (verdict != last_verdict_) emit(0, Severity::kWarning, FrameRejected{fault_of(verdict)});
+  last_verdict_ = verdict;
+  Command c;
+  while (inbox_.pop(c)) std::visit([&](const auto& m) { on(c, m, out); }, c.body);
+  if (snap_.activity == Activity::kIdle && motion_.mode() == motion::MotionMode::kIdle) held_ = {};
+  stale_age_us_ = guard_.age_us();
+  if (guard_.stale()) {
+    if (!snap_.input_stale) emit(0, Severity::kError, InputStale{stale_age_us_});
+    snap_.input_stale = true;
+    return out;  // zero velocity until a frame can be used
+  }
+  out.translation_mps = held_.translation_mps;
+  out.steering_radps = held_.steering_radps;
+  out.turret_radps = held_.turret_radps;
+  return out;
+}
+
+void Controller::report_input() {
+  last_verdict_ = FrameVerdict::kUse;
+  if (snap_.input_stale) {
+    snap_.input_stale = false;
+    emit(0, Severity::kInfo, InputRestored{stale_age_us_ + robot_.period_us});
+  }
+  if (guard_.gap_us() > 0) {
+    ++snap_.frames_missed;
+    emit(0, Severity::kWarning, FramesMissed{guard_.gap_us()});
+  }
+  if (guard_.any_dropped()) {
+    ++snap_.frames_with_dropped_readings;
+    emit(0, Severity::kWarning, guard_.dropped());
+  }
+  health_.observe(frame_, odometry_.state().distance_m, &Controller::health_event, this);
+  frame_.bumpers &= ~health_.bumpers_out();  // a stuck bumper does not steer the robot
+  snap_.sonar_excluded = health_.mask().sonar;
+  snap_.ir_excluded = health_.mask().ir;
+  snap_.laser_rays_excluded = health_.laser_rays_out();
+  snap_.laser_silent = health_.laser_silent();
+  snap_.bumpers_excluded = health_.bumpers_out();
+}
+
+hal::CommandFrame Controller::tick(const hal::SensorFrame& raw) {
   hal::CommandFrame out;
-  out.timestamp_us = frame.timestamp_us;
-  snap_.timestamp_us = frame.timestamp_us;
+  out.timestamp_us = raw.timestamp_us;
   ++snap_.ticks;
+  const FrameVerdict verdict = guard_.check(raw, &frame_);
+  if (verdict != FrameVerdict::kUse) return hold(verdict, out);
+  const hal::SensorFrame& frame = frame_;
+  snap_.timestamp_us = frame.timestamp_us;
   odometry_.update(frame);
+  report_input();
 
   Command c;
   while (inbox_.pop(c)) std::visit([&](const auto& m) { on(c, m, out); }, c.body);
@@ -321,6 +387,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& frame) {
       v.turret_radps = std::clamp(scan, -robot_.base.max_turret_radps, robot_.base.max_turret_radps);
   }
   step_similarity();
+  held_ = v;
   out.translation_mps = v.translation_mps;
   out.steering_radps = v.steering_radps;
   out.turret_radps = v.turret_radps;

@@ -17,8 +17,10 @@
 #include <functional>
 
 #include "controller/base/fixed_queue.hpp"
+#include "controller/core/frame_guard.hpp"
 #include "controller/core/messages.hpp"
 #include "controller/core/options.hpp"
+#include "controller/core/sensor_health.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/grid/sonar_gate.hpp"
 #include "controller/grid/stretch_fuser.hpp"
@@ -71,6 +73,16 @@ struct Snapshot {
   // Look-alike places: comparisons of place grids still to make (recognition asks for a
   // larger lead between alike places once they are made).
   bool similarity_pending = false;
+  // Failsafes on the input (docs/faults.md).
+  std::uint64_t frames_rejected = 0;      // frames not used (FrameRejected)
+  std::uint64_t frames_with_dropped_readings = 0;
+  std::uint64_t frames_missed = 0;        // used frames that came after a gap (FramesMissed)
+  bool input_stale = false;               // no usable frame for guard.stale_after_s: stopped
+  std::uint16_t sonar_excluded = 0;       // bit i: sonar i judged faulty and left out
+  std::uint16_t ir_excluded = 0;
+  int laser_rays_excluded = 0;
+  bool laser_silent = false;
+  std::uint32_t bumpers_excluded = 0;     // bumper segments judged stuck, left out of motion
 };
 
 class Controller {
@@ -139,6 +151,12 @@ class Controller {
   void report_definition(const hal::Pose2& pose, std::uint32_t id, PoseSource source);
   void step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out);
   void learn_translation_scale(const hal::Pose2& before, const hal::Pose2& after);
+  // A tick whose frame is not used (FrameGuard): commands are taken, the velocities of the last
+  // tick held until the input is stale, then zero.
+  hal::CommandFrame hold(FrameVerdict verdict, hal::CommandFrame& out);
+  // The events of a frame that is used after the guard's and the sensor health's checks.
+  void report_input();
+  static void health_event(void* self, Severity severity, const EventBody& body);
   void reject(const Command& c, RejectReason why);
   void reject(const Command& c, map::Refusal why);
   void emit(std::uint32_t command_id, Severity severity, const EventBody& body);
@@ -170,6 +188,12 @@ class Controller {
   hal::Pose2 sweep_frame_;          // grid frame of a place / recognition sweep (odometry)
   bool pending_apply_ = false;      // a recognition result to adopt as the pose
   hal::Pose2 applied_pose_;
+  FrameGuard guard_;
+  SensorHealth health_;
+  hal::SensorFrame frame_;           // the frame in use, without the readings the guard dropped
+  motion::Velocities held_;          // the last tick's velocities, held while frames are not used
+  FrameVerdict last_verdict_ = FrameVerdict::kUse;
+  std::uint64_t stale_age_us_ = 0;   // age of the input in the last tick that did not use a frame
   Snapshot snap_;
 };
 

@@ -54,14 +54,15 @@ void Controller::step_sweep(const hal::SensorFrame& frame, motion::Velocities* v
     fuser_.fuse(*target, sweep_pose(o), f, gate);
   } else if (a == motion::SweepAction::kDone) {
     if (gate != nullptr) {
-      const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar());
+      const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar(), health_.mask().sonar);
       snap_.sweep_sonar_readings = n.fused + n.dropped;
       snap_.sweep_sonar_dropped = n.dropped;
     }
     finish_sweep();
   } else if (a == motion::SweepAction::kFailed) {
     snap_.activity = Activity::kIdle;
-    emit(sweep_command_.id, Severity::kError, SweepFailed{});
+    emit(sweep_command_.id, Severity::kError,
+         SweepFailed{sweep_.stalled() ? SweepFailure::kTurretStalled : SweepFailure::kTimedOut});
   }
 }
 

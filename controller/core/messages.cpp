@@ -4,7 +4,7 @@ namespace magellan::controller::core {
 
 static_assert(std::variant_size_v<CommandBody> == static_cast<std::size_t>(CommandType::kAddLink) + 1,
               "CommandType lists CommandBody's alternatives in order");
-static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kPlaceSimilarityUpdated) + 1,
+static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kSensorRestored) + 1,
               "EventType lists EventBody's alternatives in order");
 static_assert(std::is_trivially_copyable_v<Command>, "commands are plain data");
 static_assert(std::is_trivially_copyable_v<Event>, "events are plain data");
@@ -72,6 +72,49 @@ const char* to_string(EventType t) {
     case EventType::kRoomTransformSet: return "room transform set";
     case EventType::kLinkAdded: return "link added";
     case EventType::kPlaceSimilarityUpdated: return "place similarity updated";
+    case EventType::kFrameRejected: return "frame rejected";
+    case EventType::kReadingsDropped: return "readings dropped";
+    case EventType::kFramesMissed: return "frames missed";
+    case EventType::kInputStale: return "input stale";
+    case EventType::kInputRestored: return "input restored";
+    case EventType::kSensorExcluded: return "sensor excluded";
+    case EventType::kSensorRestored: return "sensor restored";
+  }
+  return "?";
+}
+
+const char* to_string(SweepFailure f) {
+  switch (f) {
+    case SweepFailure::kTimedOut: return "timed out";
+    case SweepFailure::kTurretStalled: return "turret stalled";
+  }
+  return "?";
+}
+
+const char* to_string(FrameFault f) {
+  switch (f) {
+    case FrameFault::kNotAdvancing: return "timestamp not advancing";
+    case FrameFault::kLate: return "late";
+    case FrameFault::kNotFinite: return "encoders not finite";
+  }
+  return "?";
+}
+
+const char* to_string(SensorKind k) {
+  switch (k) {
+    case SensorKind::kSonar: return "sonar";
+    case SensorKind::kIr: return "ir";
+    case SensorKind::kLaser: return "laser";
+    case SensorKind::kBumper: return "bumper";
+  }
+  return "?";
+}
+
+const char* to_string(SensorFault f) {
+  switch (f) {
+    case SensorFault::kStuck: return "stuck";
+    case SensorFault::kBlank: return "blank";
+    case SensorFault::kSilent: return "silent";
   }
   return "?";
 }

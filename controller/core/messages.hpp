@@ -211,8 +211,16 @@ struct Recognized {
 struct RoomChanged {
   RoomId room;
 };
+// Why a sweep was given up.
+enum class SweepFailure : std::uint8_t {
+  kTimedOut,       // not done in SweepOptions::max_ticks
+  kTurretStalled,  // the turret, commanded to turn, did not move (SweepOptions::stall_ticks)
+};
+const char* to_string(SweepFailure f);
 // The turret did not complete a sweep.
-struct SweepFailed {};
+struct SweepFailed {
+  SweepFailure reason = SweepFailure::kTimedOut;
+};
 // A command was refused; nothing of it was carried out.
 struct CommandRejected {
   CommandType command = CommandType::kStop;
@@ -248,16 +256,75 @@ struct LinkAdded {
   double confidence = 0.0;
 };
 
+
+// Failsafes on the input (controller/core/frame_guard.hpp, sensor_health.hpp; docs/faults.md).
+// Why a whole frame was not used: its timestamp did not advance past the last frame used, it
+// lags the controller's tick clock by more than FrameGuardOptions::max_lag_s, or its encoders
+// are not finite numbers.
+enum class FrameFault : std::uint8_t { kNotAdvancing, kLate, kNotFinite };
+const char* to_string(FrameFault f);
+// The first frame of a run of frames not used (one event per run, or when the reason changes).
+struct FrameRejected {
+  FrameFault reason = FrameFault::kNotAdvancing;
+};
+// A frame was used without some of its readings: not finite numbers, negative, or beyond twice
+// the sensor's max range (a scan with one such ray is dropped whole).
+struct ReadingsDropped {
+  std::uint8_t sonar = 0;
+  std::uint8_t ir = 0;
+  bool laser_scan = false;
+};
+// The frame used came later than the ticks say it should: frames were lost on the way and the
+// robot ran on its last command for gap_us.
+struct FramesMissed {
+  std::uint64_t gap_us = 0;
+};
+// No usable frame for FrameGuardOptions::stale_after_s: the controller commands zero velocity
+// until one comes (age_us: since the last frame used).
+struct InputStale {
+  std::uint64_t age_us = 0;
+};
+// Usable frames again after InputStale; stale_us: how long there were none.
+struct InputRestored {
+  std::uint64_t stale_us = 0;
+};
+enum class SensorKind : std::uint8_t { kSonar, kIr, kLaser, kBumper };
+const char* to_string(SensorKind k);
+// Why a sensor was judged faulty.
+enum class SensorFault : std::uint8_t {
+  kStuck,   // the same reading while the sensor turned (or, a bumper, pressed while driving)
+  kBlank,   // no return while turned all round, when the other sensors saw surfaces
+  kSilent,  // the laser delivered no scan for SensorHealthOptions::silent_ticks
+};
+const char* to_string(SensorFault f);
+// Sensors `first` .. `first + count - 1` of a kind (laser: rays; bumper: segments) were judged
+// faulty in this tick and are excluded from every grid (a bumper from motion) until they read
+// sensibly again.
+struct SensorExcluded {
+  SensorKind kind = SensorKind::kSonar;
+  SensorFault fault = SensorFault::kStuck;
+  std::uint16_t first = 0;
+  std::uint16_t count = 0;
+};
+// Sensors of a kind read sensibly again and are used again (first and count as above).
+struct SensorRestored {
+  SensorKind kind = SensorKind::kSonar;
+  std::uint16_t first = 0;
+  std::uint16_t count = 0;
+};
+
 using EventBody = std::variant<GoalReached, GoalFailed, Bumped, PoseDefined, ViewpointAdded,
                                PlaceTaught, Recognized, RoomChanged, SweepFailed, CommandRejected,
                                PoseCorrected, RegistrationRejected, RoomTransformSet, LinkAdded,
-                               PlaceSimilarityUpdated>;
+                               PlaceSimilarityUpdated, FrameRejected, ReadingsDropped, FramesMissed,
+                               InputStale, InputRestored, SensorExcluded, SensorRestored>;
 
 // The kinds of event, in the order of EventBody's alternatives.
 enum class EventType : std::uint8_t {
   kGoalReached, kGoalFailed, kBumped, kPoseDefined, kViewpointAdded, kPlaceTaught, kRecognized,
   kRoomChanged, kSweepFailed, kCommandRejected, kPoseCorrected, kRegistrationRejected,
-  kRoomTransformSet, kLinkAdded, kPlaceSimilarityUpdated,
+  kRoomTransformSet, kLinkAdded, kPlaceSimilarityUpdated, kFrameRejected, kReadingsDropped,
+  kFramesMissed, kInputStale, kInputRestored, kSensorExcluded, kSensorRestored,
 };
 const char* to_string(EventType t);
 

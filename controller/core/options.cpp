@@ -19,6 +19,8 @@ void check(const ControllerOptions& o, const base::OptionCheck& c) {
   c.range("job_budget_per_tick", o.job_budget_per_tick, std::int64_t{1}, std::int64_t{1} << 40);
   c.nested("motion", o.motion);
   c.nested("localization", o.localization);
+  c.nested("guard", o.guard);
+  c.nested("health", o.health);
   c.range("short_term_grids", o.short_term_grids, 1, 16);
   c.range("inbox_capacity", o.inbox_capacity, 1, 4096);
   c.range("outbox_capacity", o.outbox_capacity, 1, 65536);

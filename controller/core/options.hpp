@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "controller/core/frame_guard.hpp"
+#include "controller/core/sensor_health.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/localization/localizer.hpp"
@@ -63,6 +65,10 @@ struct ControllerOptions {
   motion::MotionOptions motion;
   // Continuous localization: short-term grids, registration, map adaptation (paper 2.4).
   localization::LocalizerOptions localization;
+  // Failsafes on the input (docs/faults.md): frames not used, readings dropped, stale input
+  // stopping the robot; sensors judged faulty and left out.
+  FrameGuardOptions guard;
+  SensorHealthOptions health;
 };
 
 // Limits of every field (base::OptionCheck); the controller's constructor validates.

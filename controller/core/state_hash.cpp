@@ -91,6 +91,15 @@ std::uint64_t Controller::state_hash() const {
   h.add(map_.state_hash());
   h.add(scratch_grid_.state_hash());
   h.add(localizer_.state_hash());
+  // The failsafes on the input: what the guard and the sensor health judged, what is held.
+  h.add(guard_.state_hash());
+  h.add(health_.state_hash());
+  h.add(held_.translation_mps);
+  h.add(held_.steering_radps);
+  h.add(held_.turret_radps);
+  h.add(last_verdict_);
+  h.add(snap_.input_stale);
+  h.add(stale_age_us_);
   // What is waiting: the commands queued for the next tick, the events not yet drained.
   h.add(inbox_.size());
   for (std::size_t i = 0; i < inbox_.size(); ++i) add(h, inbox_[i]);

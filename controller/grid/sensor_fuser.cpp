@@ -49,9 +49,9 @@ FuseCounts SensorFuser::fuse(EvidenceGrid& grid, const TurretPose& pose,
   if (options_.use_sonar) {
     const int count = std::min(sonar_config_.count, hal::kSonarCount);
     for (int i = 0; i < count; ++i) {
-      if (!(frame.sonar_fresh & (1u << i))) continue;
+      if (!(frame.sonar_fresh & (1u << i)) || (mask_ && mask_->sonar_out(i))) continue;
       if (gate != nullptr)
-        gate->hold_sonar(sonar_pose(pose, i), frame.sonar_range_m[i]);
+        gate->hold_sonar(sonar_pose(pose, i), frame.sonar_range_m[i], i);
       else
         n.cells += sonar_.fuse(grid, sonar_pose(pose, i), frame.sonar_range_m[i]);
       ++n.sonar;
@@ -60,7 +60,7 @@ FuseCounts SensorFuser::fuse(EvidenceGrid& grid, const TurretPose& pose,
   if (options_.use_ir) {
     const int count = std::min(ir_config_.count, hal::kIrCount);
     for (int i = 0; i < count; ++i) {
-      if (!(frame.ir_fresh & (1u << i))) continue;
+      if (!(frame.ir_fresh & (1u << i)) || (mask_ && mask_->ir_out(i))) continue;
       n.cells += ir_.fuse(grid, ir_pose(pose, i), frame.ir_range_m[i]);
       ++n.ir;
     }
@@ -72,6 +72,7 @@ FuseCounts SensorFuser::fuse(EvidenceGrid& grid, const TurretPose& pose,
     const double heading =
         pose.turret_rad + hal::wrap_angle(frame.laser_turret_rad - frame.encoder_turret_rad);
     for (int k = 0; k < rays; ++k) {
+      if (mask_ && mask_->laser.test(static_cast<std::size_t>(k))) continue;
       const hal::Pose2 ray = laser_ray_pose(pose, heading, k, rays);
       n.cells += laser_.fuse(grid, ray, frame.laser_range_m[k]);
       if (gate != nullptr)

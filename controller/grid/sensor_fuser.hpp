@@ -7,6 +7,7 @@
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/ir_model.hpp"
 #include "controller/grid/laser_model.hpp"
+#include "controller/grid/sensor_mask.hpp"
 #include "controller/grid/sonar_gate.hpp"
 #include "controller/grid/sonar_model.hpp"
 #include "hal/frames.hpp"
@@ -56,6 +57,10 @@ class SensorFuser {
   FuseCounts fuse(EvidenceGrid& grid, const TurretPose& pose, const hal::SensorFrame& frame,
                   SonarGate* gate = nullptr) const;
 
+  // Leaves out the readings `mask` marks from every later fuse() (null: none); the mask is
+  // owned by the caller and read at each fuse().
+  void exclude(const SensorMask* mask) { mask_ = mask; }
+
   const SonarModel& sonar() const { return sonar_; }
   const IrModel& ir() const { return ir_; }
   const LaserModel& laser() const { return laser_; }
@@ -73,6 +78,7 @@ class SensorFuser {
   SonarModel sonar_;
   IrModel ir_;
   LaserModel laser_;
+  const SensorMask* mask_ = nullptr;
 };
 
 }  // namespace magellan::controller::grid

@@ -35,9 +35,9 @@ int SonarGate::bin_of(double bearing_rad) const {
   return std::clamp(b, 0, kBins - 1);
 }
 
-bool SonarGate::hold_sonar(const hal::Pose2& sensor, double range_m) {
+bool SonarGate::hold_sonar(const hal::Pose2& sensor, double range_m, int transducer) {
   if (count_ == static_cast<int>(held_.size())) return false;
-  held_[static_cast<std::size_t>(count_++)] = Reading{sensor, range_m};
+  held_[static_cast<std::size_t>(count_++)] = Reading{sensor, range_m, transducer};
   return true;
 }
 
@@ -61,11 +61,15 @@ bool SonarGate::passes(const hal::Pose2& sensor, double range_m, double half_con
   return !(echo_dist > nearest + options_.tolerance_m);
 }
 
-SonarGateCounts SonarGate::fuse(EvidenceGrid& grid, const SonarModel& model) {
+SonarGateCounts SonarGate::fuse(EvidenceGrid& grid, const SonarModel& model, std::uint16_t excluded) {
   SonarGateCounts n;
   const double half_cone = 0.5 * model.sonar().cone_rad;
   for (int i = 0; i < count_; ++i) {
     const Reading& r = held_[static_cast<std::size_t>(i)];
+    if (r.transducer >= 0 && r.transducer < 16 && ((excluded >> r.transducer) & 1u)) {
+      ++n.excluded;  // judged faulty during the sweep, after it was held
+      continue;
+    }
     // A no-echo reading (max range) only clears near cells: nothing to gate.
     const bool no_echo = r.range_m >= model.sonar().max_range_m;
     if (!no_echo && !passes(r.sensor, r.range_m, half_cone)) {
@@ -90,6 +94,7 @@ std::uint64_t SonarGate::state_hash() const {
   for (int i = 0; i < count_; ++i) {
     h.add(held_[static_cast<std::size_t>(i)].sensor);
     h.add(held_[static_cast<std::size_t>(i)].range_m);
+    h.add(held_[static_cast<std::size_t>(i)].transducer);
   }
   h.add_bytes(nearest_.data(), sizeof(float) * nearest_.size());
   return h.value();

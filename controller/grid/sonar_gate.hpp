@@ -37,6 +37,7 @@ struct SonarGateCounts {
   int fused = 0;    // readings fused
   int dropped = 0;  // readings beyond the laser's nearest surface in their cone
   int cells = 0;    // cell updates
+  int excluded = 0; // readings of transducers excluded as faulty (SensorMask) before the fuse
 };
 
 class SonarGate {
@@ -49,14 +50,15 @@ class SonarGate {
 
   // A new sweep whose robot centre is `centre` (grid frame).
   void begin(const hal::Vec2& centre);
-  // Holds one sonar reading: transducer pose (grid frame) and range. False when full.
-  bool hold_sonar(const hal::Pose2& sensor, double range_m);
+  // Holds one sonar reading: transducer pose (grid frame), range and the transducer's index
+  // (-1: unknown). False when full.
+  bool hold_sonar(const hal::Pose2& sensor, double range_m, int transducer = -1);
   // Records one laser ray: emitter pose (grid frame), range, and whether it hit something
   // (a ray at max range saw nothing and says nothing about where surfaces are).
   void add_laser(const hal::Pose2& emitter, double range_m, bool hit);
-  // Fuses the held sonar readings through `model`, dropping those the laser contradicts, and
-  // empties the hold.
-  SonarGateCounts fuse(EvidenceGrid& grid, const SonarModel& model);
+  // Fuses the held sonar readings through `model`, dropping those the laser contradicts and
+  // those of the transducers whose bit is set in `excluded`, and empties the hold.
+  SonarGateCounts fuse(EvidenceGrid& grid, const SonarModel& model, std::uint16_t excluded = 0);
   // Whether the reading would pass (exposed for tests).
   bool passes(const hal::Pose2& sensor, double range_m, double half_cone_rad) const;
   int held() const { return count_; }
@@ -67,6 +69,7 @@ class SonarGate {
   struct Reading {
     hal::Pose2 sensor;
     double range_m = 0.0;
+    int transducer = -1;
   };
   int bin_of(double bearing_rad) const;
 

@@ -112,6 +112,9 @@ class Localizer {
   // gains applied to its offset at the robot.
   hal::Pose2 correction_for(const hal::Pose2& pose) const;
 
+  // Leaves the readings `mask` marks out of the short-term grids (SensorFuser::exclude).
+  void exclude(const grid::SensorMask* mask) { fuser_.exclude(mask); }
+
   bool registering() const { return job_slot_ >= 0; }
   int live_grids() const;
   // One short-term grid as a console shows it maturing: whether it is live, being registered,

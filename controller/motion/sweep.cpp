@@ -19,6 +19,9 @@ void check(const SweepOptions& o, const base::OptionCheck& c) {
   c.require(o.turret_gain > 0 && std::isfinite(o.turret_gain), "turret_gain", "must be positive");
   c.range("settle_ticks", o.settle_ticks, 0, 100);
   c.range("max_ticks", o.max_ticks, 1, 1 << 24);
+  c.range("stall_ticks", o.stall_ticks, 1, 1 << 24);
+  c.range("stall_rate_radps", o.stall_rate_radps, 1e-4, 10.0);
+  c.range("stall_motion_rad", o.stall_motion_rad, 0.0, 0.1);
 }
 
 Sweep::Sweep(const SweepOptions& options, const hal::BaseConfig& base)
@@ -32,6 +35,18 @@ void Sweep::start(const OdometryState& odo) {
   sets_taken_ = 0;
   ticks_ = 0;
   returning_ = false;
+  commanded_radps_ = 0.0;
+  last_turret_ = odo.turret_rad;
+  unmoved_ = 0;
+  stalled_ = false;
+}
+
+bool Sweep::stall(const OdometryState& odo) {
+  const double moved = std::abs(hal::wrap_angle(odo.turret_rad - last_turret_));
+  const bool asked = std::abs(commanded_radps_) >= opt_.stall_rate_radps;
+  unmoved_ = asked && moved < opt_.stall_motion_rad ? unmoved_ + 1 : 0;
+  last_turret_ = odo.turret_rad;
+  return unmoved_ >= opt_.stall_ticks;
 }
 
 double Sweep::target() const {
@@ -43,8 +58,9 @@ double Sweep::target() const {
 SweepAction Sweep::step(const OdometryState& odo, Velocities* out) {
   *out = Velocities{};
   if (!active_) return SweepAction::kDone;
-  if (++ticks_ > opt_.max_ticks) {
+  if (++ticks_ > opt_.max_ticks || stall(odo)) {
     active_ = false;
+    stalled_ = unmoved_ >= opt_.stall_ticks;
     return SweepAction::kFailed;
   }
   const double err = hal::wrap_angle(target() - odo.turret_rad);
@@ -54,8 +70,10 @@ SweepAction Sweep::step(const OdometryState& odo, Velocities* out) {
     // inside one period at the target.
     const double rate = std::clamp(opt_.turret_gain * err, -base_.max_turret_radps, base_.max_turret_radps);
     out->turret_radps = rate;
+    commanded_radps_ = rate;
     return SweepAction::kMoving;
   }
+  commanded_radps_ = 0.0;
   if (still_ < opt_.settle_ticks) {
     ++still_;
     return SweepAction::kMoving;
@@ -85,6 +103,10 @@ std::uint64_t Sweep::state_hash() const {
   h.add(sets_taken_);
   h.add(ticks_);
   h.add(returning_);
+  h.add(commanded_radps_);
+  h.add(last_turret_);
+  h.add(unmoved_);
+  h.add(stalled_);
   return h.value();
 }
 

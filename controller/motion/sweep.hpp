@@ -22,6 +22,13 @@ struct SweepOptions {
   double turret_gain = 4.0;          // turret rate per rad of error (1/s)
   int settle_ticks = 1;              // still ticks before a set is taken (echoes of the move die)
   int max_ticks = 3000;              // a sweep that takes longer than this is abandoned
+  // A turret commanded at stall_rate_radps or more that moved less than stall_motion_rad (a
+  // third of the Nomad's 0.1 deg encoder count) in each of stall_ticks periods in a row is
+  // stalled: the sweep fails then (after 1 s), not after max_ticks. A working turret moves
+  // several counts per period at that rate.
+  int stall_ticks = 10;
+  double stall_rate_radps = 0.05;
+  double stall_motion_rad = 0.0005;
 };
 
 // Limits of every field (base::OptionCheck).
@@ -32,7 +39,7 @@ enum class SweepAction : std::uint8_t {
   kFuseSonar,  // fuse this frame's sonar and IR readings
   kFuseLaser,  // fuse this frame's laser scan
   kDone,       // finished; the turret is back at the start heading
-  kFailed,     // the turret did not reach a set in max_ticks
+  kFailed,     // the turret did not reach a set in max_ticks, or stalled (Sweep::stalled)
 };
 
 class Sweep {
@@ -46,6 +53,8 @@ class Sweep {
   // One period: the turret velocity to command and what to do with this frame.
   SweepAction step(const OdometryState& odo, Velocities* out);
 
+  // Whether the last failure was a stalled turret (else it timed out).
+  bool stalled() const { return stalled_; }
   int sets_taken() const { return sets_taken_; }
   int ticks() const { return ticks_; }
   int total_sets() const { return opt_.sonar_sets + opt_.laser_sets; }
@@ -53,6 +62,8 @@ class Sweep {
 
  private:
   double target() const;
+  // Counts the periods the turret, commanded to turn, did not; true once it is stalled.
+  bool stall(const OdometryState& odo);
 
   SweepOptions opt_;
   hal::BaseConfig base_;
@@ -63,6 +74,10 @@ class Sweep {
   int sets_taken_ = 0;
   int ticks_ = 0;
   bool returning_ = false;
+  double commanded_radps_ = 0.0;  // turret rate asked for in the last period
+  double last_turret_ = 0.0;      // and the turret heading then
+  int unmoved_ = 0;               // periods in a row the turret did not follow
+  bool stalled_ = false;
 };
 
 }  // namespace magellan::controller::motion

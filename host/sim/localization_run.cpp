@@ -114,6 +114,8 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
   LocalizationRun res;
   const TeachReport taught = load_or_teach(o.db, simulator, loop);
   res.loaded = taught.loaded;
+  simulator.inject_faults(o.faults);
+  const std::uint64_t collisions_before = simulator.stats().collisions;
   const hal::sim::Layout* layout = nullptr;
   if (!o.layout.empty()) {
     simulator.apply_layout(o.layout);
@@ -137,6 +139,7 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
     const hal::Pose2 truth_world = simulator.truth().pose;
     const double s_err = res.samples.empty() ? 0.0 : res.samples.back().trans_err_m;
     loop.step([&](const Event& e) {
+      res.failsafes.record(e);
       if (e.type() == EventType::kGoalReached) driver.reached();
       if (e.type() == EventType::kGoalFailed) {
         ++res.goals_failed;
@@ -169,6 +172,7 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
     if (d >= o.distance_m) break;
   }
   res.distance_m = simulator.stats().distance_m;
+  res.collisions = simulator.stats().collisions - collisions_before;
   collect(ctl, correction_sum, res);
   // What the map learned outlives the run: the adapted room grids go back to the database.
   if (o.localize && o.adapt && res.loaded)

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hal/sim/world.hpp"
+#include "host/failsafe_tally.hpp"
 
 namespace magellan::host::sim {
 
@@ -21,6 +22,8 @@ struct LocalizationRunOptions {
   bool learn_scale = true;  // learn the encoders' translation scale
   double distance_m = 200.0;
   std::uint64_t seed = 1;
+  // Faults armed once the map is taught or loaded (docs/faults.md).
+  std::vector<hal::sim::Fault> faults;
 };
 
 struct Sample {
@@ -54,6 +57,10 @@ struct LocalizationRun {
   std::vector<RegistrationRow> registrations;
   double correction_mean_m = 0.0;
   double distance_m = 0.0;
+  // Failsafes (docs/faults.md): the controller's events, and contacts the robot began with
+  // anything (simulated truth) after the faults were armed.
+  FailsafeTally failsafes;
+  std::uint64_t collisions = 0;
   double end_error_m() const { return samples.empty() ? 0.0 : samples.back().trans_err_m; }
 };
 

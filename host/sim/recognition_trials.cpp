@@ -1,6 +1,7 @@
 #include "host/sim/recognition_trials.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "controller/base/units.hpp"
@@ -23,6 +24,7 @@ const char* to_string(Outcome o) {
     case Outcome::kAmbiguousWithTruth: return "ambiguous_with_truth";
     case Outcome::kAmbiguousWithoutTruth: return "ambiguous_without_truth";
     case Outcome::kUnknown: return "unknown";
+    case Outcome::kSweepFailed: return "sweep_failed";
     case Outcome::kNoPlaces: return "no_places";
   }
   return "?";
@@ -63,8 +65,9 @@ hal::Pose2 trial_pose(const hal::sim::World& w, const hal::sim::Place& p, double
 
 namespace {
 
-// Sweeps and recognizes where the robot stands; returns the Recognized event.
-Recognized recognize_here(RunLoop& loop, const TrialOptions& o, int trial, double* match_seconds) {
+// Sweeps and recognizes where the robot stands; returns the Recognized event, or nothing when
+// the sweep failed.
+std::optional<Recognized> recognize_here(RunLoop& loop, const TrialOptions& o, int trial, double* match_seconds) {
   controller::core::Controller& ctl = loop.controller();
   // Paper mode: the heading is known to +-5 deg, so the place grids (taught at the place's
   // heading) are expected unrotated.
@@ -73,7 +76,7 @@ Recognized recognize_here(RunLoop& loop, const TrialOptions& o, int trial, doubl
              : o.global   ? command::recognize(false, id)
                           : command::recognize_with_heading(0.0, false, id));
   bool done = false;
-  Recognized result;
+  std::optional<Recognized> result;
   bool recognizing = false;
   loop.run_until(
       [&] {
@@ -82,10 +85,12 @@ Recognized recognize_here(RunLoop& loop, const TrialOptions& o, int trial, doubl
         return done;
       },
       20000, [&](const Event& e) {
+        if (o.failsafes) o.failsafes->record(e);
         if (const auto* r = e.get<Recognized>()) {
           result = *r;
           done = true;
         }
+        if (e.type() == controller::core::EventType::kSweepFailed && e.command_id == id) done = true;
       });
   if (!done) throw std::runtime_error("recognition did not finish in trial " + std::to_string(trial));
   return result;
@@ -111,7 +116,16 @@ std::vector<Trial> run_trials(hal::sim::Simulator& sim, RunLoop& loop, const Tri
     }
     Trial t;
     double match_seconds = 0.0;
-    const Recognized r = recognize_here(loop, o, i + 1, &match_seconds);
+    const std::optional<Recognized> answer = recognize_here(loop, o, i + 1, &match_seconds);
+    if (!answer) {
+      t.outcome = Outcome::kSweepFailed;
+      t.place = place.name;
+      t.truth = to_room_frame(world, place.room, sim.truth().pose);
+      trials.push_back(t);
+      if (progress) progress(i + 1);
+      continue;
+    }
+    const Recognized& r = *answer;
     t.match_ms = match_seconds * 1e3;
     t.sweep_s = ctl.snapshot().sweep_ticks * ctl.robot().period_s();
     t.evaluations = static_cast<double>(ctl.snapshot().last_recognition.evaluations);

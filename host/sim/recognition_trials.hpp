@@ -11,6 +11,7 @@
 
 #include "controller/recognition/recognizer.hpp"
 #include "hal/sim/simulator.hpp"
+#include "host/failsafe_tally.hpp"
 #include "host/run_loop.hpp"
 
 namespace magellan::host::sim {
@@ -27,6 +28,8 @@ struct TrialOptions {
   double prior_error_m = 0.25;
   double prior_error_deg = 3.0;
   double prior_sigma_m = 0.5;  // the uncertainty the controller is told
+  // Counts the controller's failsafe events when set (docs/faults.md).
+  FailsafeTally* failsafes = nullptr;
 };
 
 // What a trial's answer was, judged against the truth; every trial has exactly one.
@@ -37,6 +40,7 @@ enum class Outcome : std::uint8_t {
   kAmbiguousWithTruth,     // ambiguous, the right place among the candidates
   kAmbiguousWithoutTruth,  // ambiguous, the right place not among them
   kUnknown,                // the best match explains too little
+  kSweepFailed,            // the sweep did not complete (a stalled turret): no answer
   kNoPlaces,
 };
 const char* to_string(Outcome o);

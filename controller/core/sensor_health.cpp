@@ -1,0 +1,190 @@
+#include "controller/core/sensor_health.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hal/rng.hpp"
+
+namespace magellan::controller::core {
+
+void check(const SensorHealthOptions& o, const base::OptionCheck& c) {
+  c.range("stuck_readings", o.stuck_readings, 2, 1 << 20);
+  c.range("stuck_tolerance_m", o.stuck_tolerance_m, 0.0, 1.0);
+  c.range("stuck_turn_rad", o.stuck_turn_rad, 0.01, 100.0);
+  c.range("blank_readings", o.blank_readings, 2, 1 << 20);
+  c.range("blank_turn_rad", o.blank_turn_rad, 0.01, 100.0);
+  c.range("blank_peer_returns", o.blank_peer_returns, 1, 1 << 20);
+  c.range("stuck_bumper_m", o.stuck_bumper_m, 0.01, 100.0);
+  c.range("silent_ticks", o.silent_ticks, 1, 1 << 20);
+}
+
+SensorHealth::SensorHealth(const SensorHealthOptions& options, const hal::RobotConfig& robot)
+    : options_(base::validate(options, "sensor health option")), robot_(robot) {}
+
+void SensorHealth::count_returns(const hal::SensorFrame& f) {
+  auto seen = [&](double r) {
+    seen_sonar_ += r < robot_.sonar.max_range_m;
+    seen_laser_ += r < robot_.laser.max_range_m;
+  };
+  for (int i = 0; i < std::min(robot_.sonar.count, hal::kSonarCount); ++i)
+    if (((f.sonar_fresh >> i) & 1u) && !mask_.sonar_out(i)) seen(f.sonar_range_m[i]);
+  for (int k = 0; k < f.laser_count; ++k)
+    if (!mask_.laser.test(static_cast<std::size_t>(k))) seen(f.laser_range_m[static_cast<std::size_t>(k)]);
+}
+
+int SensorHealth::watch(Channel& c, double range_m, double max_range_m, bool blank_test, std::uint64_t peers) {
+  const double h = heading_;
+  if (range_m >= max_range_m) {
+    c.same = 0;
+    c.ref_m = -1.0f;
+    if (c.blank++ == 0) c.blank_lo = c.blank_hi = h, c.peers_at = peers;
+    c.blank_lo = std::min(c.blank_lo, h);
+    c.blank_hi = std::max(c.blank_hi, h);
+    if (c.out || !blank_test || c.blank < options_.blank_readings ||
+        c.blank_hi - c.blank_lo < options_.blank_turn_rad || peers - c.peers_at < static_cast<std::uint64_t>(options_.blank_peer_returns))
+      return 0;
+    c.out = true;
+    c.why = SensorFault::kBlank;
+    return 1;
+  }
+  c.blank = 0;
+  if (c.same > 0 && std::abs(range_m - c.ref_m) <= options_.stuck_tolerance_m) {
+    ++c.same;
+  } else {
+    c.ref_m = static_cast<float>(range_m);
+    c.same = 1;
+    c.same_lo = c.same_hi = h;
+  }
+  c.same_lo = std::min(c.same_lo, h);
+  c.same_hi = std::max(c.same_hi, h);
+  if (c.out) {  // a return, and a new reading if it was stuck: working again
+    if (c.why == SensorFault::kStuck && c.same > 1) return 0;
+    c.out = false;
+    return -1;
+  }
+  if (c.same < options_.stuck_readings || c.same_hi - c.same_lo < options_.stuck_turn_rad) return 0;
+  c.out = true;
+  c.why = SensorFault::kStuck;
+  return 1;
+}
+
+void SensorHealth::note(Changes& ch, int index, int change, SensorFault why) const {
+  if (change > 0) {
+    if (ch.first_out < 0) ch.first_out = index, ch.why = why;
+    ch.last_out = index;
+  } else if (change < 0) {
+    if (ch.first_in < 0) ch.first_in = index;
+    ch.last_in = index;
+  }
+}
+
+void SensorHealth::report(SensorKind kind, const Changes& ch, Emit emit, void* owner) const {
+  if (ch.first_out >= 0)
+    emit(owner, Severity::kWarning,
+         SensorExcluded{kind, ch.why, static_cast<std::uint16_t>(ch.first_out),
+                        static_cast<std::uint16_t>(ch.last_out - ch.first_out + 1)});
+  if (ch.first_in >= 0)
+    emit(owner, Severity::kInfo,
+         SensorRestored{kind, static_cast<std::uint16_t>(ch.first_in), static_cast<std::uint16_t>(ch.last_in - ch.first_in + 1)});
+}
+
+void SensorHealth::watch_bumpers(std::uint32_t bumpers, double distance_m, Emit emit, void* owner) {
+  Changes ch;
+  const int segments = std::min(robot_.base.bumper_segments, 32);
+  for (int k = 0; k < segments; ++k) {
+    const std::uint32_t bit = 1u << k;
+    if (!(bumpers & bit)) {
+      pressed_ &= ~bit;
+      if (bumpers_out_ & bit) bumpers_out_ &= ~bit, note(ch, k, -1, SensorFault::kStuck);
+      continue;
+    }
+    if (!(pressed_ & bit)) pressed_ |= bit, pressed_at_m_[static_cast<std::size_t>(k)] = distance_m;
+    if (!(bumpers_out_ & bit) && distance_m - pressed_at_m_[static_cast<std::size_t>(k)] >= options_.stuck_bumper_m)
+      bumpers_out_ |= bit, note(ch, k, 1, SensorFault::kStuck);
+  }
+  report(SensorKind::kBumper, ch, emit, owner);
+}
+
+void SensorHealth::watch_laser_scans(const hal::SensorFrame& f, Emit emit, void* owner) {
+  if (f.laser_count > 0) {
+    scans_seen_ = true;
+    ticks_without_scan_ = 0;
+    if (silent_) {
+      silent_ = false;
+      emit(owner, Severity::kInfo, SensorRestored{SensorKind::kLaser, 0, 0});
+    }
+    return;
+  }
+  if (!scans_seen_ || silent_ || ++ticks_without_scan_ < options_.silent_ticks) return;
+  silent_ = true;
+  emit(owner, Severity::kWarning, SensorExcluded{SensorKind::kLaser, SensorFault::kSilent, 0, 0});
+}
+
+void SensorHealth::observe(const hal::SensorFrame& f, double distance_m, Emit emit, void* owner) {
+  if (!options_.enabled) return;
+  // The turret's own turning: a jump faster than it can turn is an encoder definition (a
+  // correction, a set pose, a room change), not a turn of the sensors.
+  const double step = hal::wrap_angle(f.encoder_turret_rad - turret_prev_);
+  if (started_ && std::abs(step) <= 1.5 * robot_.base.max_turret_radps * robot_.period_s()) heading_ += step;
+  started_ = true;
+  turret_prev_ = f.encoder_turret_rad;
+  count_returns(f);
+  Changes sonar, ir, laser;
+  for (int i = 0; i < std::min(robot_.sonar.count, hal::kSonarCount); ++i) {
+    if (!((f.sonar_fresh >> i) & 1u)) continue;
+    Channel& c = sonar_[static_cast<std::size_t>(i)];
+    const int change = watch(c, f.sonar_range_m[i], robot_.sonar.max_range_m, true, seen_sonar_);
+    note(sonar, i, change, c.why);
+    if (change) mask_.sonar = static_cast<std::uint16_t>(c.out ? mask_.sonar | (1u << i) : mask_.sonar & ~(1u << i));
+  }
+  for (int i = 0; i < std::min(robot_.ir.count, hal::kIrCount); ++i) {
+    if (!((f.ir_fresh >> i) & 1u)) continue;
+    Channel& c = ir_[static_cast<std::size_t>(i)];
+    const int change = watch(c, f.ir_range_m[i], robot_.ir.max_range_m, false, 0);
+    note(ir, i, change, c.why);
+    if (change) mask_.ir = static_cast<std::uint16_t>(c.out ? mask_.ir | (1u << i) : mask_.ir & ~(1u << i));
+  }
+  for (int k = 0; k < std::min<int>(f.laser_count, hal::kMaxLaserRays); ++k) {
+    Channel& c = laser_[static_cast<std::size_t>(k)];
+    const int change = watch(c, f.laser_range_m[static_cast<std::size_t>(k)], robot_.laser.max_range_m, true, seen_laser_);
+    note(laser, k, change, c.why);
+    if (change) mask_.laser.set(static_cast<std::size_t>(k), c.out);
+  }
+  report(SensorKind::kSonar, sonar, emit, owner);
+  report(SensorKind::kIr, ir, emit, owner);
+  report(SensorKind::kLaser, laser, emit, owner);
+  watch_bumpers(f.bumpers, distance_m, emit, owner);
+  watch_laser_scans(f, emit, owner);
+}
+
+std::uint64_t SensorHealth::state_hash() const {
+  hal::Fnv1a h;
+  auto add = [&h](const Channel& c) {
+    h.add(c.ref_m);
+    h.add(c.same);
+    h.add(c.same_lo);
+    h.add(c.same_hi);
+    h.add(c.blank);
+    h.add(c.blank_lo);
+    h.add(c.blank_hi);
+    h.add(c.peers_at);
+    h.add(c.out);
+    h.add(c.why);
+  };
+  for (const Channel& c : sonar_) add(c);
+  for (const Channel& c : ir_) add(c);
+  for (const Channel& c : laser_) add(c);
+  h.add(heading_);
+  h.add(turret_prev_);
+  h.add(seen_sonar_);
+  h.add(seen_laser_);
+  h.add(pressed_);
+  h.add(bumpers_out_);
+  for (double d : pressed_at_m_) h.add(d);
+  h.add(scans_seen_);
+  h.add(ticks_without_scan_);
+  h.add(silent_);
+  return h.value();
+}
+
+}  // namespace magellan::controller::core
