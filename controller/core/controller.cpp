@@ -345,13 +345,14 @@ void Controller::report_input() {
     ++snap_.frames_with_dropped_readings;
     emit(0, Severity::kWarning, guard_.dropped());
   }
-  health_.observe(frame_, odometry_.state().distance_m, &Controller::health_event, this);
+  health_.observe(frame_, odometry_.state().distance_m, held_.turret_radps, &Controller::health_event, this);
   frame_.bumpers &= ~health_.bumpers_out();  // a stuck bumper does not steer the robot
   snap_.sonar_excluded = health_.mask().sonar;
   snap_.ir_excluded = health_.mask().ir;
   snap_.laser_rays_excluded = health_.laser_rays_out();
   snap_.laser_silent = health_.laser_silent();
   snap_.bumpers_excluded = health_.bumpers_out();
+  snap_.turret_stalled = health_.turret_stalled();
 }
 
 hal::CommandFrame Controller::tick(const hal::SensorFrame& raw) {

@@ -83,6 +83,7 @@ struct Snapshot {
   int laser_rays_excluded = 0;
   bool laser_silent = false;
   std::uint32_t bumpers_excluded = 0;     // bumper segments judged stuck, left out of motion
+  bool turret_stalled = false;            // commanded to turn, it does not
 };
 
 class Controller {

@@ -3,7 +3,8 @@
 // past the last one used, that lags the tick clock (the last frame used plus one period per
 // tick since) by more than max_lag_s, or whose encoders are not finite is not used: the tick
 // then only takes commands and holds its last velocities, down to zero once no frame has been
-// used for stale_after_s (ArduPilot's 0.2 s). Readings that are not finite, negative, or
+// used for more than stale_after_s (ArduPilot's 0.2 s: at 10 Hz two lost frames are ridden
+// through, the third stops the robot). Readings that are not finite, negative, or
 // beyond twice their sensor's max range are dropped from a frame that is used (a laser scan
 // with such a ray is dropped whole), so they never reach odometry or a grid. Fixed size, no
 // allocation; the tick clock is the only time it knows (the controller has no other).
@@ -19,7 +20,7 @@
 namespace magellan::controller::core {
 
 struct FrameGuardOptions {
-  // No frame used for this long and the velocities go to zero (ArduPilot's and PX4's default
+  // No frame used for more than this and the velocities go to zero (ArduPilot's default
   // failsafe delay for lost sensor data).
   double stale_after_s = 0.2;
   // A frame older than the tick clock by more than this is late (one and a half periods at
@@ -46,7 +47,8 @@ class FrameGuard {
   FrameVerdict check(const hal::SensorFrame& in, hal::SensorFrame* clean);
   // Time since the last frame used, by the tick clock (0 in a tick whose frame is used).
   std::uint64_t age_us() const { return ticks_since_ * period_us_; }
-  bool stale() const { return started_ && age_us() >= stale_after_us_; }
+  // More than stale_after_s since the last frame used.
+  bool stale() const { return started_ && age_us() > stale_after_us_; }
   // What the last used frame lost (ReadingsDropped), and how far ahead of the tick clock it
   // was (0: on time).
   const ReadingsDropped& dropped() const { return dropped_; }

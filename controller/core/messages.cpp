@@ -106,6 +106,7 @@ const char* to_string(SensorKind k) {
     case SensorKind::kIr: return "ir";
     case SensorKind::kLaser: return "laser";
     case SensorKind::kBumper: return "bumper";
+    case SensorKind::kTurret: return "turret";
   }
   return "?";
 }

@@ -279,8 +279,8 @@ struct ReadingsDropped {
 struct FramesMissed {
   std::uint64_t gap_us = 0;
 };
-// No usable frame for FrameGuardOptions::stale_after_s: the controller commands zero velocity
-// until one comes (age_us: since the last frame used).
+// No usable frame for more than FrameGuardOptions::stale_after_s: the controller commands zero
+// velocity until one comes (age_us: since the last frame used).
 struct InputStale {
   std::uint64_t age_us = 0;
 };
@@ -288,11 +288,12 @@ struct InputStale {
 struct InputRestored {
   std::uint64_t stale_us = 0;
 };
-enum class SensorKind : std::uint8_t { kSonar, kIr, kLaser, kBumper };
+enum class SensorKind : std::uint8_t { kSonar, kIr, kLaser, kBumper, kTurret };
 const char* to_string(SensorKind k);
 // Why a sensor was judged faulty.
 enum class SensorFault : std::uint8_t {
-  kStuck,   // the same reading while the sensor turned (or, a bumper, pressed while driving)
+  kStuck,   // the same reading while the sensor turned (a bumper: pressed while driving; the
+            // turret: not turning while commanded to)
   kBlank,   // no return while turned all round, when the other sensors saw surfaces
   kSilent,  // the laser delivered no scan for SensorHealthOptions::silent_ticks
 };

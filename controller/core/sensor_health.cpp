@@ -16,6 +16,9 @@ void check(const SensorHealthOptions& o, const base::OptionCheck& c) {
   c.range("blank_peer_returns", o.blank_peer_returns, 1, 1 << 20);
   c.range("stuck_bumper_m", o.stuck_bumper_m, 0.01, 100.0);
   c.range("silent_ticks", o.silent_ticks, 1, 1 << 20);
+  c.range("stall_ticks", o.stall_ticks, 1, 1 << 24);
+  c.range("stall_rate_radps", o.stall_rate_radps, 1e-4, 10.0);
+  c.range("stall_motion_rad", o.stall_motion_rad, 0.0, 0.1);
 }
 
 SensorHealth::SensorHealth(const SensorHealthOptions& options, const hal::RobotConfig& robot)
@@ -120,12 +123,27 @@ void SensorHealth::watch_laser_scans(const hal::SensorFrame& f, Emit emit, void*
   emit(owner, Severity::kWarning, SensorExcluded{SensorKind::kLaser, SensorFault::kSilent, 0, 0});
 }
 
-void SensorHealth::observe(const hal::SensorFrame& f, double distance_m, Emit emit, void* owner) {
+void SensorHealth::watch_turret(double step_rad, double commanded_radps, Emit emit, void* owner) {
+  const bool asked = std::abs(commanded_radps) >= options_.stall_rate_radps;
+  turret_unmoved_ = asked && std::abs(step_rad) < options_.stall_motion_rad ? turret_unmoved_ + 1 : 0;
+  if (!turret_stalled_ && turret_unmoved_ >= options_.stall_ticks) {
+    turret_stalled_ = true;
+    emit(owner, Severity::kWarning, SensorExcluded{SensorKind::kTurret, SensorFault::kStuck, 0, 1});
+  } else if (turret_stalled_ && std::abs(step_rad) >= options_.stall_motion_rad) {
+    turret_stalled_ = false;
+    emit(owner, Severity::kInfo, SensorRestored{SensorKind::kTurret, 0, 1});
+  }
+}
+
+void SensorHealth::observe(const hal::SensorFrame& f, double distance_m, double turret_commanded_radps, Emit emit,
+                           void* owner) {
   if (!options_.enabled) return;
   // The turret's own turning: a jump faster than it can turn is an encoder definition (a
   // correction, a set pose, a room change), not a turn of the sensors.
   const double step = hal::wrap_angle(f.encoder_turret_rad - turret_prev_);
-  if (started_ && std::abs(step) <= 1.5 * robot_.base.max_turret_radps * robot_.period_s()) heading_ += step;
+  const bool turned = started_ && std::abs(step) <= 1.5 * robot_.base.max_turret_radps * robot_.period_s();
+  if (turned) heading_ += step;
+  if (started_) watch_turret(turned ? step : 0.0, turret_commanded_radps, emit, owner);
   started_ = true;
   turret_prev_ = f.encoder_turret_rad;
   count_returns(f);
@@ -184,6 +202,8 @@ std::uint64_t SensorHealth::state_hash() const {
   h.add(scans_seen_);
   h.add(ticks_without_scan_);
   h.add(silent_);
+  h.add(turret_unmoved_);
+  h.add(turret_stalled_);
   return h.value();
 }
 

@@ -11,7 +11,9 @@
 // up to a turn. A channel is used again at its first reading that breaks the pattern.
 // A bumper segment pressed over stuck_bumper_m of travel is stuck (a real contact stops the
 // wheels, and backing off frees it) and is left out of motion until it is released; a laser
-// that delivered scans and then none for silent_ticks is reported silent. Every change is one
+// that delivered scans and then none for silent_ticks is reported silent; a turret commanded
+// at stall_rate_radps or more that does not move for stall_ticks is reported stuck (a sweep
+// fails on its own check, SweepOptions). Every change is one
 // event per kind and tick (SensorExcluded, SensorRestored). Fixed memory.
 #pragma once
 
@@ -37,6 +39,9 @@ struct SensorHealthOptions {
   int blank_peer_returns = 30;
   double stuck_bumper_m = 0.5;           // more than two back-offs (0.2 m each)
   int silent_ticks = 20;                 // 2 s at 10 Hz
+  int stall_ticks = 10;                  // as SweepOptions
+  double stall_rate_radps = 0.05;
+  double stall_motion_rad = 0.0005;
 };
 
 // Limits of every field (base::OptionCheck).
@@ -48,14 +53,16 @@ class SensorHealth {
 
   SensorHealth(const SensorHealthOptions& options, const hal::RobotConfig& robot);
 
-  // Watches one used frame, the odometry distance travelled when it came; emits the changes
-  // through emit.
-  void observe(const hal::SensorFrame& f, double distance_m, Emit emit, void* owner);
+  // Watches one used frame, the odometry distance travelled when it came and the turret rate
+  // commanded in the period before it; emits the changes through emit.
+  void observe(const hal::SensorFrame& f, double distance_m, double turret_commanded_radps, Emit emit,
+               void* owner);
   // What fusion leaves out.
   const grid::SensorMask& mask() const { return mask_; }
   // Bumper segments left out of motion.
   std::uint32_t bumpers_out() const { return bumpers_out_; }
   bool laser_silent() const { return silent_; }
+  bool turret_stalled() const { return turret_stalled_; }
   int laser_rays_out() const { return static_cast<int>(mask_.laser.count()); }
   std::uint64_t state_hash() const;
 
@@ -84,6 +91,7 @@ class SensorHealth {
   void report(SensorKind kind, const Changes& ch, Emit emit, void* owner) const;
   void watch_bumpers(std::uint32_t bumpers, double distance_m, Emit emit, void* owner);
   void watch_laser_scans(const hal::SensorFrame& f, Emit emit, void* owner);
+  void watch_turret(double step_rad, double commanded_radps, Emit emit, void* owner);
 
   SensorHealthOptions options_;
   hal::RobotConfig robot_;
@@ -102,6 +110,8 @@ class SensorHealth {
   bool scans_seen_ = false;
   int ticks_without_scan_ = 0;
   bool silent_ = false;
+  int turret_unmoved_ = 0;
+  bool turret_stalled_ = false;
 };
 
 }  // namespace magellan::controller::core

@@ -99,21 +99,23 @@ TEST_CASE("the frame guard uses frames that advance on time, without their bad r
   CHECK(g.age_us() == 100000);
   CHECK_FALSE(g.stale());
   CHECK(g.check(frame_at(1050000), &clean) == cc::FrameVerdict::kNotAdvancing);  // older still
-  CHECK(g.stale());                                                              // 0.2 s without
+  CHECK_FALSE(g.stale());                                                        // 0.2 s without
+  CHECK(g.check(frame_at(1100000), &clean) == cc::FrameVerdict::kNotAdvancing);
+  CHECK(g.stale());                                                              // 0.3 s: stale
   // Frames that advance but lag the tick clock by more than 0.15 s are late.
   CHECK(g.check(frame_at(1200000), &clean) == cc::FrameVerdict::kLate);
-  CHECK(g.check(frame_at(1500000), &clean) == cc::FrameVerdict::kUse);  // on time again
+  CHECK(g.check(frame_at(1600000), &clean) == cc::FrameVerdict::kUse);  // on time again
   CHECK(g.age_us() == 0);
   CHECK(g.gap_us() == 0);
   // A frame far ahead of the tick clock: frames were lost.
-  CHECK(g.check(frame_at(2000000), &clean) == cc::FrameVerdict::kUse);
+  CHECK(g.check(frame_at(2100000), &clean) == cc::FrameVerdict::kUse);
   CHECK(g.gap_us() == 400000);
   // Encoders that are not numbers: the frame is not used at all.
-  hal::SensorFrame f = frame_at(2100000);
+  hal::SensorFrame f = frame_at(2200000);
   f.encoder_x_m = std::numeric_limits<double>::quiet_NaN();
   CHECK(g.check(f, &clean) == cc::FrameVerdict::kNotFinite);
   // Readings that are not numbers, negative or absurd are dropped; the rest is used.
-  f = frame_at(2200000);
+  f = frame_at(2300000);
   f.sonar_range_m[3] = std::numeric_limits<float>::infinity();
   f.ir_range_m[4] = -1.0f;
   f.laser_range_m[7] = std::numeric_limits<float>::quiet_NaN();
@@ -126,7 +128,7 @@ TEST_CASE("the frame guard uses frames that advance on time, without their bad r
   CHECK(g.dropped().ir == 1);
   CHECK(g.dropped().laser_scan);
   // At and a little beyond max range a reading means no return: kept.
-  f = frame_at(2300000);
+  f = frame_at(2400000);
   f.sonar_range_m[0] = static_cast<float>(robot.sonar.max_range_m * 1.01);
   REQUIRE(g.check(f, &clean) == cc::FrameVerdict::kUse);
   CHECK_FALSE(g.any_dropped());
@@ -147,8 +149,9 @@ TEST_CASE("stale input stops the robot within the configured time, and it drives
   for (int i = 0; i < 25; ++i) {
     const std::uint64_t now = b.sim.now_us();
     const hal::CommandFrame c = b.tick();
+    // The first tick more than the configured time after the last frame used commands zero.
     const double age_s = static_cast<double>(now - fresh_us) * 1e-6;
-    if (age_s >= stale_s - 1e-9) {
+    if (age_s > stale_s + 1e-9) {
       CHECK(c.translation_mps == 0.0);
       CHECK(c.steering_radps == 0.0);
       CHECK(c.turret_radps == 0.0);
@@ -160,11 +163,13 @@ TEST_CASE("stale input stops the robot within the configured time, and it drives
   }
   REQUIRE(b.last(EventType::kInputStale) != nullptr);
   CHECK(b.count(EventType::kInputStale) == 1);
-  CHECK(b.last(EventType::kInputStale)->get<cc::InputStale>()->age_us == 200000);
+  CHECK(b.last(EventType::kInputStale)->get<cc::InputStale>()->age_us == 300000);
   CHECK(b.ctl.snapshot().input_stale);
-  // At rest no later than the stale time plus braking from cruise at the base's deceleration.
+  // At rest no later than a period after the stale time plus braking from the fastest speed
+  // at the base's deceleration.
   REQUIRE(stopped_after_s > 0.0);
-  CHECK(stopped_after_s <= stale_s + base.max_translation_mps / base.max_translation_accel + 0.1 + 1e-9);
+  const double period_s = b.sim.config().period_s();
+  CHECK(stopped_after_s <= stale_s + period_s + base.max_translation_mps / base.max_translation_accel + period_s + 1e-9);
   // Fresh frames again: the controller says so and the robot reaches its goal.
   REQUIRE(b.until(EventType::kInputRestored, 40));
   CHECK_FALSE(b.ctl.snapshot().input_stale);
