@@ -135,6 +135,8 @@ class Controller {
 
   void start_sweep(SweepPurpose purpose, RoomId target, const Command& c);
   void step_sweep(const hal::SensorFrame& frame, motion::Velocities* v);
+  // Whether the sweep's laser sets fused no ray at all (a robot with a laser).
+  bool no_laser_in_sweep() const;
   // A stretch instead of a sweep (Stretch); rejects it when the stretch fuser refuses it.
   void start_stretch(SweepPurpose purpose, RoomId target, const Command& c, const Stretch& s);
   void step_stretch(const hal::SensorFrame& frame);
@@ -187,6 +189,7 @@ class Controller {
   Command sweep_command_;           // the command the sweep serves
   RoomId sweep_target_;             // room for viewpoints
   hal::Pose2 sweep_frame_;          // grid frame of a place / recognition sweep (odometry)
+  int sweep_laser_rays_ = 0;        // laser rays the current sweep fused
   bool pending_apply_ = false;      // a recognition result to adopt as the pose
   hal::Pose2 applied_pose_;
   FrameGuard guard_;

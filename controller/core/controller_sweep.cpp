@@ -23,6 +23,11 @@ void Controller::start_sweep(SweepPurpose purpose, RoomId target, const Command&
   snap_.sweep_ticks = 0;
   snap_.sweep_sonar_readings = 0;
   snap_.sweep_sonar_dropped = 0;
+  sweep_laser_rays_ = 0;
+}
+
+bool Controller::no_laser_in_sweep() const {
+  return robot_.laser.rays > 0 && opt_.sweep.laser_sets > 0 && opt_.fusion.use_laser && sweep_laser_rays_ == 0;
 }
 
 grid::TurretPose Controller::sweep_pose(const motion::OdometryState& o) const {
@@ -51,7 +56,12 @@ void Controller::step_sweep(const hal::SensorFrame& frame, motion::Velocities* v
       f.sonar_fresh = 0;
       f.ir_fresh = 0;
     }
-    fuser_.fuse(*target, sweep_pose(o), f, gate);
+    sweep_laser_rays_ += fuser_.fuse(*target, sweep_pose(o), f, gate).laser;
+  } else if (a == motion::SweepAction::kDone && no_laser_in_sweep()) {
+    // Every laser set came without a usable scan (the laser silent or judged faulty): a grid
+    // of sonar alone is not what the map holds, and recognition on it can be confidently wrong.
+    snap_.activity = Activity::kIdle;
+    emit(sweep_command_.id, Severity::kError, SweepFailed{SweepFailure::kNoLaser});
   } else if (a == motion::SweepAction::kDone) {
     if (gate != nullptr) {
       const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar(), health_.mask().sonar);

@@ -87,6 +87,7 @@ const char* to_string(SweepFailure f) {
   switch (f) {
     case SweepFailure::kTimedOut: return "timed out";
     case SweepFailure::kTurretStalled: return "turret stalled";
+    case SweepFailure::kNoLaser: return "no laser scan";
   }
   return "?";
 }

@@ -35,8 +35,19 @@ void SensorHealth::count_returns(const hal::SensorFrame& f) {
     if (!mask_.laser.test(static_cast<std::size_t>(k))) seen(f.laser_range_m[static_cast<std::size_t>(k)]);
 }
 
-int SensorHealth::watch(Channel& c, double range_m, double max_range_m, bool blank_test, std::uint64_t peers) {
+int SensorHealth::watch(Channel& c, double range_m, double min_range_m, double max_range_m, bool blank_test,
+                        std::uint64_t peers) {
   const double h = heading_;
+  if (range_m <= min_range_m + options_.stuck_tolerance_m) {
+    // Something at or inside the minimum range (the robot against a wall): many directions
+    // read the same then, so it is no sign of a stuck sensor; it is a return, though.
+    c.blank = 0;
+    c.same = 0;
+    c.ref_m = -1.0f;
+    if (!c.out) return 0;
+    c.out = false;
+    return -1;
+  }
   if (range_m >= max_range_m) {
     c.same = 0;
     c.ref_m = -1.0f;
@@ -151,20 +162,21 @@ void SensorHealth::observe(const hal::SensorFrame& f, double distance_m, double 
   for (int i = 0; i < std::min(robot_.sonar.count, hal::kSonarCount); ++i) {
     if (!((f.sonar_fresh >> i) & 1u)) continue;
     Channel& c = sonar_[static_cast<std::size_t>(i)];
-    const int change = watch(c, f.sonar_range_m[i], robot_.sonar.max_range_m, true, seen_sonar_);
+    const int change = watch(c, f.sonar_range_m[i], robot_.sonar.min_range_m, robot_.sonar.max_range_m, true, seen_sonar_);
     note(sonar, i, change, c.why);
     if (change) mask_.sonar = static_cast<std::uint16_t>(c.out ? mask_.sonar | (1u << i) : mask_.sonar & ~(1u << i));
   }
   for (int i = 0; i < std::min(robot_.ir.count, hal::kIrCount); ++i) {
     if (!((f.ir_fresh >> i) & 1u)) continue;
     Channel& c = ir_[static_cast<std::size_t>(i)];
-    const int change = watch(c, f.ir_range_m[i], robot_.ir.max_range_m, false, 0);
+    const int change = watch(c, f.ir_range_m[i], 0.0, robot_.ir.max_range_m, false, 0);
     note(ir, i, change, c.why);
     if (change) mask_.ir = static_cast<std::uint16_t>(c.out ? mask_.ir | (1u << i) : mask_.ir & ~(1u << i));
   }
   for (int k = 0; k < std::min<int>(f.laser_count, hal::kMaxLaserRays); ++k) {
     Channel& c = laser_[static_cast<std::size_t>(k)];
-    const int change = watch(c, f.laser_range_m[static_cast<std::size_t>(k)], robot_.laser.max_range_m, true, seen_laser_);
+    const int change = watch(c, f.laser_range_m[static_cast<std::size_t>(k)], robot_.laser.min_range_m,
+                             robot_.laser.max_range_m, true, seen_laser_);
     note(laser, k, change, c.why);
     if (change) mask_.laser.set(static_cast<std::size_t>(k), c.out);
   }

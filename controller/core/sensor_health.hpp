@@ -2,7 +2,8 @@
 // SensorMask that fusion leaves out. Each channel (a sonar transducer, an IR sensor, a laser
 // ray) is watched for two faults:
 //  - stuck: the same reading (within stuck_tolerance_m), stuck_readings times in a row, while
-//    the turret turned through stuck_turn_rad -- a working sensor sees other things then;
+//    the turret turned through stuck_turn_rad -- a working sensor sees other things then (a
+//    reading at the minimum range, something touching the robot, is no evidence either way);
 //  - blank (sonar and laser): no return, blank_readings times in a row, while the turret turned
 //    nearly all round (blank_turn_rad) and the other sonars and laser rays returned blank_peer_returns
 //    ranges it could have seen -- surfaces were there in every direction it looked.
@@ -86,7 +87,8 @@ class SensorHealth {
 
   void count_returns(const hal::SensorFrame& f);
   // Returns +1 when the channel was just excluded, -1 when just restored, else 0.
-  int watch(Channel& c, double range_m, double max_range_m, bool blank_test, std::uint64_t peers);
+  int watch(Channel& c, double range_m, double min_range_m, double max_range_m, bool blank_test,
+            std::uint64_t peers);
   void note(Changes& ch, int index, int change, SensorFault why) const;
   void report(SensorKind kind, const Changes& ch, Emit emit, void* owner) const;
   void watch_bumpers(std::uint32_t bumpers, double distance_m, Emit emit, void* owner);

@@ -80,6 +80,7 @@ std::uint64_t Controller::state_hash() const {
   h.add(sweep_purpose_);
   h.add(sweep_target_.value);
   h.add(sweep_frame_);
+  h.add(sweep_laser_rays_);
   add(h, sweep_command_);
   h.add(sonar_gate_.state_hash());
   h.add(stretch_.state_hash());

@@ -49,15 +49,17 @@ TEST_CASE("the inbox and outbox have fixed capacity", "[unit]") {
   CHECK(ctl.submit(stop));
   CHECK(ctl.submit(stop));
   CHECK_FALSE(ctl.submit(stop));  // full: refused, not grown
-  hal::SensorFrame f;
+  hal::SensorFrame f;  // each tick a period later: a repeated frame is not used (docs/faults.md)
   ctl.tick(f);
   CHECK(ctl.submit(stop));  // drained by the tick
 
+  f.timestamp_us += ctl.robot().period_us;
   ctl.tick(f);
   Event drained;
   while (ctl.poll(drained)) {}
   // Three pose definitions make three events; the third does not fit and is counted.
   for (int i = 0; i < 3; ++i) ctl.submit(set_pose({1.0 * i, 0, 0}));
+  f.timestamp_us += ctl.robot().period_us;
   ctl.tick(f);
   Event e;
   int n = 0;

@@ -260,6 +260,16 @@ TEST_CASE("a stalled turret fails the sweep within its stall time, with the reas
   CHECK(b.ctl.snapshot().activity == cc::Activity::kIdle);
 }
 
+TEST_CASE("a sweep whose laser sets hold no scan fails instead of answering from sonar alone", "[integration]") {
+  Bench b;
+  b.tick();
+  b.sim.inject_faults({parse_fault_spec("laser-dropout:probability=1")});
+  b.ctl.submit(command::recognize(false, 6));
+  REQUIRE(b.until(EventType::kSweepFailed, 3000));
+  CHECK(b.last(EventType::kSweepFailed)->get<cc::SweepFailed>()->reason == cc::SweepFailure::kNoLaser);
+  CHECK(b.count(EventType::kRecognized) == 0);
+}
+
 TEST_CASE("a bumper stuck pressed is left out of motion after a few back-offs", "[integration]") {
   Bench b;
   const hal::sim::World& w = b.sim.world();

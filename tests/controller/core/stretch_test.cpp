@@ -48,10 +48,17 @@ int tick_counting(Controller& ctl, const hal::SensorFrame& frame, hal::CommandFr
   return n;
 }
 
+// The robot's clock for a new play of the log with a controller that has run: on from where
+// the last play left it, as host::carmen::LogPlayer keeps it (a frame whose timestamp does not
+// advance is not used, docs/faults.md).
+std::uint64_t clock_on(const Controller& ctl) {
+  return ctl.snapshot().ticks > 0 ? ctl.snapshot().timestamp_us + ctl.robot().period_us : 0;
+}
+
 // Runs a controller on the log from scan `first` until an event of kind t (returned).
 Event play_until(Controller& ctl, const hal::carmen::CarmenLog& log, std::size_t first, EventType t,
                  const std::vector<controller::core::Command>& commands, std::uint64_t* allocations = nullptr) {
-  hal::carmen::CarmenBackend backend(log, ctl.robot(), {}, first);
+  hal::carmen::CarmenBackend backend(log, ctl.robot(), {}, first, clock_on(ctl));
   for (const auto& c : commands) REQUIRE(ctl.submit(c));
   std::uint64_t counted = 0;
   std::array<Event, 64> events;
@@ -208,7 +215,7 @@ TEST_CASE("carmen robot: ticks allocate nothing through stretches, recognition a
   // Back along the corridor on the room grid: short-term grids registered on it.
   hal::carmen::CarmenBackendOptions noisy;
   noisy.noise = *hal::carmen::odometry_noise_profile("nomad");
-  hal::carmen::CarmenBackend backend(log, ctl.robot(), noisy, 67);
+  hal::carmen::CarmenBackend backend(log, ctl.robot(), noisy, 67, clock_on(ctl));
   ctl.submit(command::set_pose(log.scans[67].robot));
   std::array<Event, 64> events;
   while (backend.scan() != static_cast<int>(log.scans.size()) - 1) {
