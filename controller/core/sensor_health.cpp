@@ -121,7 +121,6 @@ void SensorHealth::watch_bumpers(std::uint32_t bumpers, double distance_m, Emit 
 
 void SensorHealth::watch_laser_scans(const hal::SensorFrame& f, Emit emit, void* owner) {
   if (f.laser_count > 0) {
-    scans_seen_ = true;
     ticks_without_scan_ = 0;
     if (silent_) {
       silent_ = false;
@@ -129,7 +128,8 @@ void SensorHealth::watch_laser_scans(const hal::SensorFrame& f, Emit emit, void*
     }
     return;
   }
-  if (!scans_seen_ || silent_ || ++ticks_without_scan_ < options_.silent_ticks) return;
+  // A robot with a laser whose laser gives no scan: from the start, or since the last one.
+  if (robot_.laser.rays <= 0 || silent_ || ++ticks_without_scan_ < options_.silent_ticks) return;
   silent_ = true;
   emit(owner, Severity::kWarning, SensorExcluded{SensorKind::kLaser, SensorFault::kSilent, 0, 0});
 }
@@ -211,7 +211,6 @@ std::uint64_t SensorHealth::state_hash() const {
   h.add(pressed_);
   h.add(bumpers_out_);
   for (double d : pressed_at_m_) h.add(d);
-  h.add(scans_seen_);
   h.add(ticks_without_scan_);
   h.add(silent_);
   h.add(turret_unmoved_);

@@ -12,7 +12,8 @@
 // up to a turn. A channel is used again at its first reading that breaks the pattern.
 // A bumper segment pressed over stuck_bumper_m of travel is stuck (a real contact stops the
 // wheels, and backing off frees it) and is left out of motion until it is released; a laser
-// that delivered scans and then none for silent_ticks is reported silent; a turret commanded
+// that delivers no scan for silent_ticks (from the start or since its last scan) is reported
+// silent; a turret commanded
 // at stall_rate_radps or more that does not move for stall_ticks is reported stuck (a sweep
 // fails on its own check, SweepOptions). Every change is one
 // event per kind and tick (SensorExcluded, SensorRestored). Fixed memory.
@@ -109,7 +110,6 @@ class SensorHealth {
   std::array<double, 32> pressed_at_m_{};  // odometry distance when each segment was pressed
   std::uint32_t pressed_ = 0;
   std::uint32_t bumpers_out_ = 0;
-  bool scans_seen_ = false;
   int ticks_without_scan_ = 0;
   bool silent_ = false;
   int turret_unmoved_ = 0;
