@@ -19,8 +19,10 @@
 #include <optional>
 
 #include "controller/base/fixed_queue.hpp"
+#include "controller/core/frame_guard.hpp"
 #include "controller/core/messages.hpp"
 #include "controller/core/options.hpp"
+#include "controller/core/sensor_health.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/grid/sonar_gate.hpp"
 #include "controller/grid/stretch_fuser.hpp"
@@ -81,6 +83,17 @@ struct Snapshot {
   PlaceId nav_current;             // where the robot was last recognized
   base::LinkId nav_link;           // the link being traversed
   navigation::DriveReport drive;   // the reactive driver's last decision
+  // Failsafes on the input (docs/faults.md).
+  std::uint64_t frames_rejected = 0;      // frames not used (FrameRejected)
+  std::uint64_t frames_with_dropped_readings = 0;
+  std::uint64_t frames_missed = 0;        // used frames that came after a gap (FramesMissed)
+  bool input_stale = false;               // no usable frame for guard.stale_after_s: stopped
+  std::uint16_t sonar_excluded = 0;       // bit i: sonar i judged faulty and left out
+  std::uint16_t ir_excluded = 0;
+  int laser_rays_excluded = 0;
+  bool laser_silent = false;
+  std::uint32_t bumpers_excluded = 0;     // bumper segments judged stuck, left out of motion
+  bool turret_stalled = false;            // commanded to turn, it does not
 };
 
 class Controller {
@@ -162,12 +175,15 @@ class Controller {
 
   void start_sweep(SweepPurpose purpose, RoomId target, const Command& c);
   void step_sweep(const hal::SensorFrame& frame, motion::Velocities* v);
+  // Whether the sweep's laser sets fused no ray at all (a robot with a laser).
+  bool no_laser_in_sweep() const;
   // A stretch instead of a sweep (Stretch); rejects it when the stretch fuser refuses it.
   void start_stretch(SweepPurpose purpose, RoomId target, const Command& c, const Stretch& s);
   void step_stretch(const hal::SensorFrame& frame);
   // The robot in the frame of the grid the current sweep fuses into.
   grid::TurretPose sweep_pose(const motion::OdometryState& o) const;
   void finish_sweep();
+  void fail_sweep(SweepFailure why);  // the sweep ends without a grid; SweepFailed says why
   void step_recognition(hal::CommandFrame& out);
   void step_motion(const hal::SensorFrame& frame, motion::Velocities* v);
   // Compares place grids (look-alike places) with the work this tick has left.
@@ -179,6 +195,12 @@ class Controller {
   void report_definition(const hal::Pose2& pose, std::uint32_t id, PoseSource source);
   void step_localization(const hal::SensorFrame& frame, hal::CommandFrame& out);
   void learn_translation_scale(const hal::Pose2& before, const hal::Pose2& after);
+  // A tick whose frame is not used (FrameGuard): commands are taken, the velocities of the last
+  // tick held until the input is stale, then zero.
+  hal::CommandFrame hold(FrameVerdict verdict, hal::CommandFrame& out);
+  // The events of a frame that is used after the guard's and the sensor health's checks.
+  void report_input();
+  static void health_event(void* self, Severity severity, const EventBody& body);
   void reject(const Command& c, RejectReason why);
   void reject(const Command& c, map::Refusal why);
   void emit(std::uint32_t command_id, Severity severity, const EventBody& body);
@@ -208,6 +230,7 @@ class Controller {
   Command sweep_command_;           // the command the sweep serves
   RoomId sweep_target_;             // room for viewpoints
   hal::Pose2 sweep_frame_;          // grid frame of a place / recognition sweep (odometry)
+  int sweep_laser_rays_ = 0;        // laser rays the current sweep fused
   bool pending_apply_ = false;      // a recognition result to adopt as the pose
   hal::Pose2 applied_pose_;
   bool recognition_finished_ = false;  // a recognition ended since the executive last looked
@@ -215,6 +238,12 @@ class Controller {
   navigation::ReactiveDriver driver_;
   NavState nav_;
   std::array<navigation::LinkChange, 16> changes_{};
+  FrameGuard guard_;
+  SensorHealth health_;
+  hal::SensorFrame frame_;           // the frame in use, without the readings the guard dropped
+  motion::Velocities held_;          // the last tick's velocities, held while frames are not used
+  FrameVerdict last_verdict_ = FrameVerdict::kUse;
+  std::uint64_t stale_age_us_ = 0;   // age of the input in the last tick that did not use a frame
   Snapshot snap_;
 };
 

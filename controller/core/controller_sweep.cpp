@@ -23,6 +23,11 @@ void Controller::start_sweep(SweepPurpose purpose, RoomId target, const Command&
   snap_.sweep_ticks = 0;
   snap_.sweep_sonar_readings = 0;
   snap_.sweep_sonar_dropped = 0;
+  sweep_laser_rays_ = 0;
+}
+
+bool Controller::no_laser_in_sweep() const {
+  return robot_.laser.rays > 0 && opt_.sweep.laser_sets > 0 && opt_.fusion.use_laser && sweep_laser_rays_ == 0;
 }
 
 grid::TurretPose Controller::sweep_pose(const motion::OdometryState& o) const {
@@ -51,23 +56,31 @@ void Controller::step_sweep(const hal::SensorFrame& frame, motion::Velocities* v
       f.sonar_fresh = 0;
       f.ir_fresh = 0;
     }
-    fuser_.fuse(*target, sweep_pose(o), f, gate);
+    sweep_laser_rays_ += fuser_.fuse(*target, sweep_pose(o), f, gate).laser;
+  } else if (a == motion::SweepAction::kDone && no_laser_in_sweep()) {
+    // Every laser set came without a usable scan (the laser silent or judged faulty): a grid
+    // of sonar alone is not what the map holds, and recognition on it can be confidently wrong.
+    fail_sweep(SweepFailure::kNoLaser);
   } else if (a == motion::SweepAction::kDone) {
     if (gate != nullptr) {
-      const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar());
+      const grid::SonarGateCounts n = gate->fuse(*target, fuser_.sonar(), health_.mask().sonar);
       snap_.sweep_sonar_readings = n.fused + n.dropped;
       snap_.sweep_sonar_dropped = n.dropped;
     }
     finish_sweep();
   } else if (a == motion::SweepAction::kFailed) {
-    snap_.activity = Activity::kIdle;
-    if (navigating() && sweep_purpose_ == SweepPurpose::kRecognition) {
-      snap_.last_recognition = {};
-      snap_.last_recognition.status = recognition::RecognitionStatus::kUnknown;
-      recognition_finished_ = true;  // the executive takes it as no answer
-    }
-    emit(sweep_command_.id, Severity::kError, SweepFailed{});
+    fail_sweep(sweep_.stalled() ? SweepFailure::kTurretStalled : SweepFailure::kTimedOut);
   }
+}
+
+void Controller::fail_sweep(SweepFailure why) {
+  snap_.activity = Activity::kIdle;
+  if (navigating() && sweep_purpose_ == SweepPurpose::kRecognition) {
+    snap_.last_recognition = {};
+    snap_.last_recognition.status = recognition::RecognitionStatus::kUnknown;
+    recognition_finished_ = true;  // the executive takes it as no answer
+  }
+  emit(sweep_command_.id, Severity::kError, SweepFailed{why});
 }
 
 void Controller::start_stretch(SweepPurpose purpose, RoomId target, const Command& c,

@@ -4,7 +4,7 @@ namespace magellan::controller::core {
 
 static_assert(std::variant_size_v<CommandBody> == static_cast<std::size_t>(CommandType::kRecognizeNow) + 1,
               "CommandType lists CommandBody's alternatives in order");
-static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kNavigationFinished) + 1,
+static_assert(std::variant_size_v<EventBody> == static_cast<std::size_t>(EventType::kSensorRestored) + 1,
               "EventType lists EventBody's alternatives in order");
 static_assert(std::is_trivially_copyable_v<Command>, "commands are plain data");
 static_assert(std::is_trivially_copyable_v<Event>, "events are plain data");
@@ -85,6 +85,13 @@ const char* to_string(EventType t) {
     case EventType::kLinkConfidenceChanged: return "link confidence changed";
     case EventType::kLostDetected: return "lost detected";
     case EventType::kNavigationFinished: return "navigation finished";
+    case EventType::kFrameRejected: return "frame rejected";
+    case EventType::kReadingsDropped: return "readings dropped";
+    case EventType::kFramesMissed: return "frames missed";
+    case EventType::kInputStale: return "input stale";
+    case EventType::kInputRestored: return "input restored";
+    case EventType::kSensorExcluded: return "sensor excluded";
+    case EventType::kSensorRestored: return "sensor restored";
   }
   return "?";
 }
@@ -130,6 +137,44 @@ const char* to_string(NavOutcome o) {
     case NavOutcome::kAmbiguous: return "ambiguous";
     case NavOutcome::kNotRecognized: return "not recognized";
     case NavOutcome::kGaveUp: return "gave up";
+  }
+  return "?";
+}
+
+const char* to_string(SweepFailure f) {
+  switch (f) {
+    case SweepFailure::kTimedOut: return "timed out";
+    case SweepFailure::kTurretStalled: return "turret stalled";
+    case SweepFailure::kNoLaser: return "no laser scan";
+  }
+  return "?";
+}
+
+const char* to_string(FrameFault f) {
+  switch (f) {
+    case FrameFault::kNotAdvancing: return "timestamp not advancing";
+    case FrameFault::kLate: return "late";
+    case FrameFault::kNotFinite: return "encoders not finite";
+  }
+  return "?";
+}
+
+const char* to_string(SensorKind k) {
+  switch (k) {
+    case SensorKind::kSonar: return "sonar";
+    case SensorKind::kIr: return "ir";
+    case SensorKind::kLaser: return "laser";
+    case SensorKind::kBumper: return "bumper";
+    case SensorKind::kTurret: return "turret";
+  }
+  return "?";
+}
+
+const char* to_string(SensorFault f) {
+  switch (f) {
+    case SensorFault::kStuck: return "stuck";
+    case SensorFault::kBlank: return "blank";
+    case SensorFault::kSilent: return "silent";
   }
   return "?";
 }

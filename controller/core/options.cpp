@@ -21,6 +21,8 @@ void check(const ControllerOptions& o, const base::OptionCheck& c) {
   c.nested("localization", o.localization);
   c.nested("navigation", o.navigation);
   c.nested("executive", o.executive);
+  c.nested("guard", o.guard);
+  c.nested("health", o.health);
   c.range("short_term_grids", o.short_term_grids, 1, 16);
   c.range("inbox_capacity", o.inbox_capacity, 1, 4096);
   c.range("outbox_capacity", o.outbox_capacity, 1, 65536);

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "controller/core/frame_guard.hpp"
+#include "controller/core/sensor_health.hpp"
 #include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_fuser.hpp"
 #include "controller/localization/localizer.hpp"
@@ -69,6 +71,10 @@ struct ControllerOptions {
   // their arbiter (controller/navigation), and the executive that runs a trip.
   navigation::NavigationOptions navigation;
   ExecutiveOptions executive;
+  // Failsafes on the input (docs/faults.md): frames not used, readings dropped, stale input
+  // stopping the robot; sensors judged faulty and left out.
+  FrameGuardOptions guard;
+  SensorHealthOptions health;
 };
 
 // Limits of every field (base::OptionCheck); the controller's constructor validates.

@@ -34,13 +34,13 @@ void ObstacleMemory::add(const hal::SensorFrame& f, const hal::Pose2& pose, doub
     return hal::Vec2{c.x + (mount + range) * std::cos(bearing), c.y + (mount + range) * std::sin(bearing)};
   };
   for (int i = 0; i < robot_.sonar.count && i < hal::kSonarCount; ++i) {
-    if ((f.sonar_fresh & (1u << i)) == 0) continue;
+    if ((f.sonar_fresh & (1u << i)) == 0 || (mask_ != nullptr && mask_->sonar_out(i))) continue;
     const double r = f.sonar_range_m[static_cast<std::size_t>(i)];
     if (r >= robot_.sonar.max_range_m - 1e-3 || r > opt_.sonar_range_m) continue;  // no echo: no news
     push({at(turret_rad + robot_.sonar_angle(i), robot_.sonar.mount_radius_m, r), f.timestamp_us, PointSource::kSonar});
   }
   for (int i = 0; i < robot_.ir.count && i < hal::kIrCount; ++i) {
-    if ((f.ir_fresh & (1u << i)) == 0) continue;
+    if ((f.ir_fresh & (1u << i)) == 0 || (mask_ != nullptr && mask_->ir_out(i))) continue;
     const double r = f.ir_range_m[static_cast<std::size_t>(i)];
     if (r >= robot_.ir.max_range_m - 1e-3) continue;
     push({at(turret_rad + robot_.ir_angle(i), robot_.ir.mount_radius_m, r), f.timestamp_us, PointSource::kIr});
@@ -51,6 +51,7 @@ void ObstacleMemory::add(const hal::SensorFrame& f, const hal::Pose2& pose, doub
   const hal::Vec2 o{c.x + robot_.laser.mount_offset_m * std::cos(base_heading),
                     c.y + robot_.laser.mount_offset_m * std::sin(base_heading)};
   for (int k = 0; k < f.laser_count; k += 2) {
+    if (mask_ != nullptr && mask_->laser.test(static_cast<std::size_t>(k))) continue;
     const double r = f.laser_range_m[static_cast<std::size_t>(k)];
     if (r >= robot_.laser.max_range_m - 1e-3 || r < robot_.laser.min_range_m || r > opt_.laser_range_m) continue;
     const double b = base_heading + robot_.laser_angle(k);

@@ -13,6 +13,7 @@
 
 #include "controller/base/fixed_vector.hpp"
 #include "controller/base/option_check.hpp"
+#include "controller/grid/sensor_mask.hpp"
 #include "hal/frames.hpp"
 #include "hal/geometry.hpp"
 #include "hal/robot_config.hpp"
@@ -45,6 +46,9 @@ class ObstacleMemory {
   void add(const hal::SensorFrame& f, const hal::Pose2& pose, double turret_rad);
   // Adds one point (what add() does per reading; tests place obstacles with it).
   void add_point(const ObstaclePoint& p) { push(p); }
+  // Leaves out the readings `mask` marks (sensors judged faulty) from every later add();
+  // null: none. The mask is read, not copied: it must outlive the memory's use of it.
+  void exclude(const grid::SensorMask* mask) { mask_ = mask; }
   // Moves every point by t (an encoder redefinition: pose' = t * pose).
   void transform(const hal::Pose2& t);
   void clear() { points_.clear(), next_ = 0; }
@@ -62,6 +66,7 @@ class ObstacleMemory {
 
   ObstacleMemoryOptions opt_;
   hal::RobotConfig robot_;
+  const grid::SensorMask* mask_ = nullptr;
   base::FixedVector<ObstaclePoint> points_;
   std::size_t next_ = 0;  // slot the next point overwrites once full
 };

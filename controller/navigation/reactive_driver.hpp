@@ -49,6 +49,8 @@ class ReactiveDriver {
   // One decision on the link from -> goal.
   DriveReport drive(DriveContext ctx);
   // The encoders were redefined: pose' = t * pose.
+  // Readings of sensors judged faulty stay out of the obstacle memory (see ObstacleMemory).
+  void exclude(const grid::SensorMask* mask) { memory_.exclude(mask); }
   void moved_frame(const hal::Pose2& t) { memory_.transform(t); }
   void reset();  // a new link: progress watch and waits start again
 

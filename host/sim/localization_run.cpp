@@ -117,6 +117,8 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
   LocalizationRun res;
   const TeachReport taught = load_or_teach(o.db, simulator, loop);
   res.loaded = taught.loaded;
+  simulator.inject_faults(o.faults);
+  const std::uint64_t collisions_before = simulator.stats().collisions;
   const hal::sim::Layout* layout = nullptr;
   if (!o.layout.empty()) {
     simulator.apply_layout(o.layout);
@@ -140,6 +142,7 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
     const hal::Pose2 truth_world = simulator.truth().pose;
     const double s_err = res.samples.empty() ? 0.0 : res.samples.back().trans_err_m;
     loop.step([&](const Event& e) {
+      res.failsafes.record(e);
       if (e.type() == EventType::kGoalReached) driver.reached();
       if (e.type() == EventType::kGoalFailed) {
         ++res.goals_failed;
@@ -173,6 +176,7 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
   }
   res.distance_m = simulator.stats().distance_m;
   if (observer) observer->finish();
+  res.collisions = simulator.stats().collisions - collisions_before;
   collect(ctl, correction_sum, res);
   // What the map learned outlives the run: the adapted room grids go back to the database.
   if (o.localize && o.adapt && res.loaded)
