@@ -31,49 +31,88 @@ SonarModel::SonarModel(const SonarModelOptions& options, const hal::SonarConfig&
   }
 }
 
-int SonarModel::fuse(EvidenceGrid& grid, const hal::Pose2& sensor, double range_m) const {
-  if (sonar_.count == 0) return 0;
-  if (!(range_m > 0.0) || !std::isfinite(sensor.x) || !std::isfinite(sensor.y)) return 0;
-  const bool no_echo = range_m >= sonar_.max_range_m;
-  const double range = std::max(range_m, sonar_.min_range_m);
-  const double res = grid.resolution();
-  const double arc_half = 0.5 * options_.arc_thickness_m;
-  // Cells are considered out to `reach` (cell centres): the far side of the arc, or the
-  // no-echo clearing limit.
-  const double reach = no_echo ? std::min(options_.no_echo_free_range_m, sonar_.max_range_m)
-                               : range + std::max(arc_half, res * 0.7072);
-  if (!(reach > 0.0)) return 0;
+// One reading as the per-cell loop wants it: the beam, and the evidence weights that do not
+// depend on the cell.
+struct SonarModel::Reading {
+  hal::Vec2 origin_m;       // the transducer
+  hal::Vec2 axis;           // unit vector along the beam axis
+  bool no_echo = false;     // at max range: clear the cone, mark no arc
+  double range_m = 0.0;     // the reading, at least the min range
+  double reach_m = 0.0;     // cells whose centre is farther are left alone
+  double arc_half_m = 0.0;  // half the arc thickness
+  double falloff_per_m = 0.0;    // fraction of the weight lost per metre of range
+  double occupied_weight = 0.0;  // arc evidence at this range, on the axis
+  double free_peak = 0.0;        // free evidence on the axis at zero range
+  Cell axis_cell{-1, -1};        // takes the echo when no arc cell does; x -1: none
+};
 
-  // Bounding box of the cone sector: apex, the two edge ends, and any axis-aligned extreme
-  // direction inside the cone.
+namespace {
+
+struct CellBox {
+  int x0, y0, x1, y1;  // inclusive, clipped to the grid
+};
+
+// The grid cells of the bounding box of the cone sector out to reach_m: apex, the two edge
+// ends, and any axis-aligned extreme direction inside the cone.
+CellBox cone_cell_box(const EvidenceGrid& grid, const hal::Pose2& sensor, double half_cone_rad,
+                      double reach_m) {
   const hal::Vec2 o{sensor.x, sensor.y};
   double x0 = o.x, x1 = o.x, y0 = o.y, y1 = o.y;
   auto include = [&](double a) {
-    const hal::Vec2 p = o + hal::unit(a) * reach;
+    const hal::Vec2 p = o + hal::unit(a) * reach_m;
     x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
   };
-  include(sensor.theta - half_cone_);
-  include(sensor.theta + half_cone_);
+  include(sensor.theta - half_cone_rad);
+  include(sensor.theta + half_cone_rad);
   for (int q = 0; q < 4; ++q) {
     const double cardinal = q * 0.5 * hal::kPi;
-    if (std::abs(hal::wrap_angle(cardinal - sensor.theta)) <= half_cone_) include(cardinal);
+    if (std::abs(hal::wrap_angle(cardinal - sensor.theta)) <= half_cone_rad) include(cardinal);
   }
   const hal::Vec2 lo = grid.to_cell_coordinates({x0, y0});
   const hal::Vec2 hi = grid.to_cell_coordinates({x1, y1});
-  const int cx0 = std::max(0, static_cast<int>(std::floor(lo.x)));
-  const int cy0 = std::max(0, static_cast<int>(std::floor(lo.y)));
-  const int cx1 = std::min(grid.width() - 1, static_cast<int>(std::floor(hi.x)));
-  const int cy1 = std::min(grid.height() - 1, static_cast<int>(std::floor(hi.y)));
+  return {std::max(0, static_cast<int>(std::floor(lo.x))),
+          std::max(0, static_cast<int>(std::floor(lo.y))),
+          std::min(grid.width() - 1, static_cast<int>(std::floor(hi.x))),
+          std::min(grid.height() - 1, static_cast<int>(std::floor(hi.y)))};
+}
 
-  const hal::Vec2 axis = hal::unit(sensor.theta);
-  const double falloff = options_.range_falloff / sonar_.max_range_m;
-  const double occ_weight =
-      options_.occupied_log_odds * (1.0 - falloff * std::min(range, sonar_.max_range_m));
-  const double free_peak = options_.free_log_odds * (no_echo ? options_.no_echo_free_scale : 1.0);
+}  // namespace
+
+int SonarModel::fuse(EvidenceGrid& grid, const hal::Pose2& sensor, double range_m) const {
+  if (sonar_.count == 0) return 0;
+  if (!(range_m > 0.0) || !std::isfinite(sensor.x) || !std::isfinite(sensor.y)) return 0;
+  Reading rd;
+  rd.no_echo = range_m >= sonar_.max_range_m;
+  rd.range_m = std::max(range_m, sonar_.min_range_m);
+  rd.arc_half_m = 0.5 * options_.arc_thickness_m;
+  // Cells are considered out to `reach` (cell centres): the far side of the arc, or the
+  // no-echo clearing limit.
+  rd.reach_m = rd.no_echo ? std::min(options_.no_echo_free_range_m, sonar_.max_range_m)
+                          : rd.range_m + std::max(rd.arc_half_m, grid.resolution() * 0.7072);
+  if (!(rd.reach_m > 0.0)) return 0;
+  const CellBox box = cone_cell_box(grid, sensor, half_cone_, rd.reach_m);
+
+  rd.origin_m = {sensor.x, sensor.y};
+  rd.axis = hal::unit(sensor.theta);
+  rd.falloff_per_m = options_.range_falloff / sonar_.max_range_m;
+  rd.occupied_weight = options_.occupied_log_odds *
+                       (1.0 - rd.falloff_per_m * std::min(rd.range_m, sonar_.max_range_m));
+  rd.free_peak = options_.free_log_odds * (rd.no_echo ? options_.no_echo_free_scale : 1.0);
   // Close to the transducer the cone may hold no cell centre at the range; the cell on the
   // axis at the range then takes the echo, so a near obstacle is never lost.
-  Cell axis_cell{-1, -1};
-  if (!no_echo) axis_cell = grid.world_to_cell(o + axis * range).value_or(Cell{-1, -1});
+  if (!rd.no_echo)
+    rd.axis_cell = grid.world_to_cell(rd.origin_m + rd.axis * rd.range_m).value_or(Cell{-1, -1});
+  return fuse_cone(grid, rd, box.x0, box.y0, box.x1, box.y1);
+}
+
+int SonarModel::fuse_cone(EvidenceGrid& grid, const Reading& rd, int cx0, int cy0, int cx1,
+                          int cy1) const {
+  const hal::Vec2 o = rd.origin_m, axis = rd.axis;
+  const bool no_echo = rd.no_echo;
+  const double range = rd.range_m, reach = rd.reach_m, arc_half = rd.arc_half_m;
+  const double res = grid.resolution(), falloff = rd.falloff_per_m;
+  const double occ_weight = rd.occupied_weight, free_peak = rd.free_peak;
+  const Cell axis_cell = rd.axis_cell;
   bool axis_cell_marked = false;
   int changed = 0;
   for (int cy = cy0; cy <= cy1; ++cy) {

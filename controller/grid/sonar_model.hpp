@@ -49,6 +49,14 @@ class SonarModel {
 
  private:
   static constexpr int kAngleBins = 64;
+  struct Reading;  // one reading's beam and evidence weights (sonar_model.cpp)
+
+  // Adds the evidence of one reading to the cells of [cx0, cx1] x [cy0, cy1] whose centres
+  // lie in its cone, then to its axis cell if no arc cell took the echo. Returns the number
+  // of cells changed.
+  int fuse_cone(EvidenceGrid& grid, const Reading& reading, int cx0, int cy0, int cx1,
+                int cy1) const;
+
   SonarModelOptions options_;
   hal::SonarConfig sonar_;
   double half_cone_ = 0.0;
