@@ -92,13 +92,11 @@ std::uint32_t RayIndex::next_epoch() const {
   return epoch_;
 }
 
-bool RayIndex::cast(hal::Vec2 o, hal::Vec2 d, double max_t, hal::RayHit* hit, double min_t) const {
-  ++counters_.rays;
-  if (cols_ == 0 || !(max_t > min_t)) return false;
-
-  // Clip the ray to the grid rectangle (slab test).
+// cast()'s helpers are forced inline: as calls they made BM_RayCast (bench/sim_bench.cpp)
+// about 10 % slower.
+[[gnu::always_inline]] inline bool RayIndex::clip_to_grid(hal::Vec2 o, hal::Vec2 d, double& t0,
+                                                         double& t1) const {
   const double x1 = x0_ + cols_ * cell_, y1 = y0_ + rows_ * cell_;
-  double t0 = std::max(0.0, min_t), t1 = max_t;
   if (d.x != 0.0) {
     double a = (x0_ - o.x) / d.x, b = (x1 - o.x) / d.x;
     if (a > b) std::swap(a, b);
@@ -115,7 +113,39 @@ bool RayIndex::cast(hal::Vec2 o, hal::Vec2 d, double max_t, hal::RayHit* hit, do
   } else if (o.y < y0_ || o.y > y1) {
     return false;
   }
-  if (t0 > t1) return false;
+  return !(t0 > t1);
+}
+
+[[gnu::always_inline]] inline void RayIndex::test_bucket(
+    std::size_t cell, hal::Vec2 o, hal::Vec2 d, double min_t, std::uint32_t epoch, double& best,
+    std::uint32_t& found, std::uint64_t& tests) const {
+  const std::uint32_t* items = items_.data();
+  const Edge* edges = edges_.data();
+  std::uint32_t* mark = mark_.data();
+  for (std::uint32_t k = cell_start_[cell], end = cell_start_[cell + 1]; k < end; ++k) {
+    const std::uint32_t s = items[k];
+    if (mark[s] == epoch) continue;
+    mark[s] = epoch;
+    ++tests;
+    const Edge& g = edges[s];
+    const double denom = d.x * g.ey - d.y * g.ex;
+    if (std::abs(denom) < 1e-15) continue;  // parallel
+    const double inv = 1.0 / denom;
+    const double wx = g.ax - o.x, wy = g.ay - o.y;
+    const double t = (wx * g.ey - wy * g.ex) * inv;
+    if (t <= min_t || t > best) continue;
+    const double u = (wx * d.y - wy * d.x) * inv;
+    if (u < 0.0 || u > 1.0) continue;
+    best = t;
+    found = s;
+  }
+}
+
+bool RayIndex::cast(hal::Vec2 o, hal::Vec2 d, double max_t, hal::RayHit* hit, double min_t) const {
+  ++counters_.rays;
+  if (cols_ == 0 || !(max_t > min_t)) return false;
+  double t0 = std::max(0.0, min_t), t1 = max_t;
+  if (!clip_to_grid(o, d, t0, t1)) return false;
 
   const double px = o.x + d.x * t0, py = o.y + d.y * t0;
   int c = std::clamp(static_cast<int>((px - x0_) * inv_cell_), 0, cols_ - 1);
@@ -130,30 +160,11 @@ bool RayIndex::cast(hal::Vec2 o, hal::Vec2 d, double max_t, hal::RayHit* hit, do
   const std::uint32_t e = next_epoch();
   double best = max_t;
   std::uint32_t found = std::numeric_limits<std::uint32_t>::max();
-  const std::uint32_t* items = items_.data();
-  const Edge* edges = edges_.data();
-  std::uint32_t* mark = mark_.data();
   std::uint64_t tests = 0, cells = 0;
   for (;;) {
     ++cells;
     const std::size_t cell = static_cast<std::size_t>(r) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(c);
-    for (std::uint32_t k = cell_start_[cell], end = cell_start_[cell + 1]; k < end; ++k) {
-      const std::uint32_t s = items[k];
-      if (mark[s] == e) continue;
-      mark[s] = e;
-      ++tests;
-      const Edge& g = edges[s];
-      const double denom = d.x * g.ey - d.y * g.ex;
-      if (std::abs(denom) < 1e-15) continue;  // parallel
-      const double inv = 1.0 / denom;
-      const double wx = g.ax - o.x, wy = g.ay - o.y;
-      const double t = (wx * g.ey - wy * g.ex) * inv;
-      if (t <= min_t || t > best) continue;
-      const double u = (wx * d.y - wy * d.x) * inv;
-      if (u < 0.0 || u > 1.0) continue;
-      best = t;
-      found = s;
-    }
+    test_bucket(cell, o, d, min_t, e, best, found, tests);
     const double exit_t = std::min(tmx, tmy);
     if (found != std::numeric_limits<std::uint32_t>::max() && best <= exit_t) break;
     if (exit_t > t1) break;

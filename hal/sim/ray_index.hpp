@@ -56,6 +56,14 @@ class RayIndex {
     double ax, ay, ex, ey;
   };
   std::uint32_t next_epoch() const;
+  // Clips origin + t * dir, t in [t0, t1], to the grid rectangle (slab test); false when
+  // nothing of it is left.
+  bool clip_to_grid(hal::Vec2 origin, hal::Vec2 dir, double& t0, double& t1) const;
+  // Tests the segments of bucket `cell` not yet tested in this cast (marked with `epoch`)
+  // against the ray; a hit at t in (min_t, best] becomes best, its segment found.
+  void test_bucket(std::size_t cell, hal::Vec2 origin, hal::Vec2 dir, double min_t,
+                   std::uint32_t epoch, double& best, std::uint32_t& found,
+                   std::uint64_t& tests) const;
 
   std::vector<hal::Segment> segments_;
   std::vector<Edge> edges_;
