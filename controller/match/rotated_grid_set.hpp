@@ -19,6 +19,8 @@
 
 namespace magellan::controller::match {
 
+struct Rotation;  // match/cell_mapping.hpp
+
 struct RotatedGridSetOptions {
   // Number of angles over 360 deg: angle(k) = k * 360 / angle_count (wrapped to [-180, 180)).
   // 360 gives 1 deg steps; the hill-climb refinement goes below that.
@@ -84,6 +86,10 @@ class RotatedGridSet {
 
  private:
   void rotate(int k);
+  // Resamples D cells [row_x0, row_x1] of row my of the copy at rot into the row's planes;
+  // returns the last word written.
+  int resample_row(const Rotation& rot, int my, int row_x0, int row_x1, std::uint64_t* occ,
+                   std::uint64_t* fre) const;
 
   RotatedGridSetOptions options_;
   int width_ = 0;
