@@ -11,6 +11,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/record_option.hpp"
 #include "host/report.hpp"
 #include "host/sim/experiment.hpp"
 
@@ -28,6 +29,8 @@ struct ExperimentArgs {
   std::string people = "on";
   std::string json;
   std::string csv;
+  std::string events;
+  std::string record;
 };
 
 double median_of(const ExperimentResult& r, double TaskRecord::*field) {
@@ -140,11 +143,27 @@ void write_csv(const std::string& path, const ExperimentResult& r) {
 
 void run(ExperimentArgs& a) {
   check_files({{"--world", world_file(a.o.world)}},
-              {{"--db", a.o.db, true}, {"--json", a.json}, {"--csv", a.csv}});
+              {{"--db", a.o.db, true}, {"--json", a.json}, {"--csv", a.csv}, {"--events", a.events},
+               {"--record", a.record}});
   a.o.people = a.people != "off";
   a.o.task_limit = a.tasks == "all" ? 0 : std::stoi(a.tasks);
   if (a.o.task_limit < 0 || a.o.repeat < 1) throw std::runtime_error("--tasks and --repeat must be positive");
-  const ExperimentResult r = host::sim::run_experiment(a.o);
+  a.o.observe = recorder(a.record, "experiment", a.o.world, a.o.seed, a.o.db);
+  std::ofstream events;
+  if (!a.events.empty()) {
+    events.open(a.events);
+    if (!events) throw std::runtime_error("cannot write " + a.events);
+  }
+  const ExperimentResult r = host::sim::run_experiment(
+      a.o, a.events.empty() ? host::sim::ExperimentSink{}
+                            : [&events](int task, const controller::core::Event&, const std::string& text) {
+                                if (!text.empty()) events << "task " << task + 1 << ' ' << text << '\n';
+                              });
+  if (!a.events.empty()) {
+    events.flush();
+    if (!events) throw std::runtime_error("writing " + a.events + " failed");
+    std::cout << "wrote the events into " << a.events << '\n';
+  }
   std::cout << (r.loaded ? "map loaded from " + a.o.db
                          : a.o.db.empty() ? std::string("map taught in memory") : "map taught into " + a.o.db)
             << '\n';
@@ -157,6 +176,7 @@ void run(ExperimentArgs& a) {
   if (r.run_id != 0) std::cout << "link changes recorded in " << a.o.db << " (run " << r.run_id << ")\n";
   if (!a.json.empty()) write_json(a, r);
   if (!a.csv.empty()) write_csv(a.csv, r);
+  if (!a.record.empty()) std::cout << "recorded the run into " << a.record << '\n';
 }
 
 }  // namespace
@@ -181,6 +201,10 @@ void add_experiment_command(CLI::App& app) {
       ->capture_default_str()->check(seed_number());
   cmd->add_option("--json", args->json, "Also write the figures as JSON to this file");
   cmd->add_option("--csv", args->csv, "Write one row per task as CSV to this file");
+  cmd->add_option("--events", args->events,
+                  "Write every step of every task (as `magellan navigate` prints them: recognitions, plans, "
+                  "traversals, confidence changes, lost robots) to this file, one line each, led by the task number");
+  add_record_option(*cmd, args->record);
   cmd->callback([args] { run(*args); });
 }
 

@@ -7,6 +7,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/record_option.hpp"
 #include "host/report.hpp"
 #include "host/sim/experiment.hpp"
 
@@ -17,10 +18,12 @@ namespace {
 struct NavigateArgs {
   host::sim::ExperimentOptions o;
   std::string json;
+  std::string record;
 };
 
 void run(NavigateArgs& a) {
-  check_files({{"--world", world_file(a.o.world)}}, {{"--db", a.o.db, true}, {"--json", a.json}});
+  check_files({{"--world", world_file(a.o.world)}}, {{"--db", a.o.db, true}, {"--json", a.json}, {"--record", a.record}});
+  a.o.observe = recorder(a.record, "navigate", a.o.world, a.o.seed, a.o.db);
   const host::sim::ExperimentResult r = host::sim::run_experiment(
       a.o, [](int, const controller::core::Event&, const std::string& text) {
         if (!text.empty()) std::cout << text << '\n';
@@ -40,6 +43,7 @@ void run(NavigateArgs& a) {
                                          {"collisions", t.collisions}, {"arrival_err_in", t.arrival_err_in},
                                          {"visited", visited}});
   }
+  if (!a.record.empty()) std::cout << "recorded the trip into " << a.record << '\n';
   if (!t.succeeded) throw std::runtime_error("navigation to " + t.to + " failed: " + t.outcome);
 }
 
@@ -56,6 +60,7 @@ void add_navigate_command(CLI::App& app) {
   cmd->add_option("--kidnap-at", args->o.kidnap_at_s, "Seconds into the trip at which the robot is carried to another room")
       ->check(finite_in(0.0, 1e6));
   cmd->add_option("--json", args->json, "Also write the trip's figures as JSON to this file");
+  add_record_option(*cmd, args->record);
   cmd->callback([args] { run(*args); });
 }
 

@@ -111,6 +111,9 @@ template <class V> void fields(const std::string& p, ctl::motion::SweepOptions& 
   v(p + "turret_gain", o.turret_gain);
   v(p + "settle_ticks", o.settle_ticks);
   v(p + "max_ticks", o.max_ticks);
+  v(p + "stall_ticks", o.stall_ticks);
+  v(p + "stall_rate_radps", o.stall_rate_radps);
+  v(p + "stall_motion_rad", o.stall_motion_rad);
 }
 
 template <class V> void fields(const std::string& p, ctl::localization::RegistrationOptions& o, V& v) {
@@ -130,6 +133,91 @@ template <class V> void fields(const std::string& p, ctl::localization::Registra
   v(p + "partial_corrections", o.partial_corrections);
   v(p + "turned_profile", o.turned_profile);
   v(p + "turned_step_rad", o.turned_step_rad);
+}
+
+template <class V> void fields(const std::string& p, ctl::navigation::NavigationOptions& o, V& v) {
+  v(p + "network.success_gain", o.network.success_gain);
+  v(p + "network.failure_factor", o.network.failure_factor);
+  v(p + "network.min_confidence", o.network.min_confidence);
+  v(p + "network.recovery_level", o.network.recovery_level);
+  v(p + "network.recovery_time_s", o.network.recovery_time_s);
+  v(p + "network.neighbour_gain", o.network.neighbour_gain);
+  v(p + "network.recovery_step", o.network.recovery_step);
+  v(p + "network.distance_weight_per_m", o.network.distance_weight_per_m);
+  v(p + "candidates.max_speed_mps", o.candidates.max_speed_mps);
+  v(p + "candidates.max_curvature_per_m", o.candidates.max_curvature_per_m);
+  v(p + "candidates.spin_radps", o.candidates.spin_radps);
+  v(p + "candidates.back_speed_mps", o.candidates.back_speed_mps);
+  v(p + "obstacles.capacity", o.obstacles.capacity);
+  v(p + "obstacles.keep_s", o.obstacles.keep_s);
+  v(p + "obstacles.sonar_range_m", o.obstacles.sonar_range_m);
+  v(p + "obstacles.laser_range_m", o.obstacles.laser_range_m);
+  v(p + "obstacles.use_laser", o.obstacles.use_laser);
+  v(p + "avoid.horizon_m", o.avoid.horizon_m);
+  v(p + "avoid.step_m", o.avoid.step_m);
+  v(p + "avoid.safety_m", o.avoid.safety_m);
+  v(p + "avoid.comfort_m", o.avoid.comfort_m);
+  v(p + "avoid.decel_mps2", o.avoid.decel_mps2);
+  v(p + "avoid.reaction_s", o.avoid.reaction_s);
+  v(p + "move.lookahead_m", o.move.lookahead_m);
+  v(p + "move.probe_m", o.move.probe_m);
+  v(p + "move.turn_on_spot_rad", o.move.turn_on_spot_rad);
+  v(p + "move.near_goal_m", o.move.near_goal_m);
+  v(p + "centering.narrow_m", o.centering.narrow_m);
+  v(p + "centering.ahead_m", o.centering.ahead_m);
+  v(p + "centering.aim_m", o.centering.aim_m);
+  v(p + "people.ahead_m", o.people.ahead_m);
+  v(p + "people.half_angle_rad", o.people.half_angle_rad);
+  v(p + "people.stop_m", o.people.stop_m);
+  v(p + "people.wait_s", o.people.wait_s);
+  v(p + "people.min_points", o.people.min_points);
+  v(p + "escape.stuck_s", o.escape.stuck_s);
+  v(p + "escape.min_progress_m", o.escape.min_progress_m);
+  v(p + "escape.escape_s", o.escape.escape_s);
+  v(p + "arbiter.avoid_weight", o.arbiter.avoid_weight);
+  v(p + "arbiter.move_weight", o.arbiter.move_weight);
+  v(p + "arbiter.centering_weight", o.arbiter.centering_weight);
+  v(p + "arbiter.people_weight", o.arbiter.people_weight);
+  v(p + "arbiter.escape_weight", o.arbiter.escape_weight);
+  v(p + "arbiter.slow_gap_m", o.arbiter.slow_gap_m);
+  v(p + "arbiter.min_factor", o.arbiter.min_factor);
+}
+
+template <class V> void fields(const std::string& p, ctl::core::ExecutiveOptions& o, V& v) {
+  v(p + "arrive_m", o.arrive_m);
+  v(p + "link_time_base_s", o.link_time_base_s);
+  v(p + "link_time_per_m_s", o.link_time_per_m_s);
+  v(p + "no_progress_s", o.no_progress_s);
+  v(p + "progress_m", o.progress_m);
+  v(p + "lost_rejections", o.lost_rejections);
+  v(p + "prior_sigma_m", o.prior_sigma_m);
+  v(p + "short_move_m", o.short_move_m);
+  v(p + "short_moves", o.short_moves);
+  v(p + "relocalize_attempts", o.relocalize_attempts);
+  v(p + "max_replans", o.max_replans);
+  v(p + "room_switch_fraction", o.room_switch_fraction);
+}
+
+template <class V> void fields(const std::string& p, ctl::core::FrameGuardOptions& o, V& v) {
+  v(p + "stale_after_s", o.stale_after_s);
+  v(p + "max_lag_s", o.max_lag_s);
+  v(p + "gap_after_s", o.gap_after_s);
+  v(p + "range_limit_factor", o.range_limit_factor);
+}
+
+template <class V> void fields(const std::string& p, ctl::core::SensorHealthOptions& o, V& v) {
+  v(p + "enabled", o.enabled);
+  v(p + "stuck_readings", o.stuck_readings);
+  v(p + "stuck_tolerance_m", o.stuck_tolerance_m);
+  v(p + "stuck_turn_rad", o.stuck_turn_rad);
+  v(p + "blank_readings", o.blank_readings);
+  v(p + "blank_turn_rad", o.blank_turn_rad);
+  v(p + "blank_peer_returns", o.blank_peer_returns);
+  v(p + "stuck_bumper_m", o.stuck_bumper_m);
+  v(p + "silent_ticks", o.silent_ticks);
+  v(p + "stall_ticks", o.stall_ticks);
+  v(p + "stall_rate_radps", o.stall_rate_radps);
+  v(p + "stall_motion_rad", o.stall_motion_rad);
 }
 
 template <class V> void fields(const std::string& p, ctl::localization::LocalizerOptions& o, V& v) {
@@ -177,6 +265,10 @@ template <class V> void fields(ctl::core::ControllerOptions& o, V& v) {
   v("job_budget_per_tick", o.job_budget_per_tick);
   fields("motion.", o.motion, v);
   fields("localization.", o.localization, v);
+  fields("navigation.", o.navigation, v);
+  fields("executive.", o.executive, v);
+  fields("guard.", o.guard, v);
+  fields("health.", o.health, v);
 }
 
 template <class T> OptionType type_of() {
@@ -238,7 +330,23 @@ std::uint64_t parse_value(const std::string& path, OptionType type, const std::s
   return static_cast<std::uint64_t>(static_cast<std::int64_t>(i));
 }
 
+struct Layout {
+  const unsigned char* base = nullptr;
+  std::vector<FieldSpan> out;
+  template <class T> void operator()(const std::string&, T& field) {
+    out.push_back({static_cast<std::size_t>(reinterpret_cast<const unsigned char*>(&field) - base), sizeof(T)});
+  }
+};
+
 }  // namespace
+
+std::vector<FieldSpan> option_layout() {
+  ctl::core::ControllerOptions o;
+  Layout l;
+  l.base = reinterpret_cast<const unsigned char*>(&o);
+  fields(o, l);
+  return l.out;
+}
 
 std::vector<OptionEntry> option_table(const ctl::core::ControllerOptions& options) {
   ctl::core::ControllerOptions copy = options;

@@ -74,7 +74,9 @@ void load_map(const hal::replay::LogHeader& h, const std::string& db_arg, core::
     throw std::runtime_error(db + ": holds no taught map, and the log's run loaded one");
   if (ctl.map().state_hash() != h.map_hash)
     throw std::runtime_error(db + ": its map (hash " + hex64(ctl.map().state_hash()) +
-                             ") is not the one the log's run loaded (hash " + hex64(h.map_hash) + ")");
+                             ") is not the one the log's run loaded (hash " + hex64(h.map_hash) +
+                             "); a run that learned into the file (navigate, experiment, localize --adapt on) "
+                             "changed it: replay against a copy taken before the run (--db)");
 }
 
 // Submits the record's commands; a command the inbox refuses is a divergence.

@@ -354,6 +354,8 @@ ExperimentResult run_experiment(const ExperimentOptions& o, const ExperimentSink
   const hal::sim::World world = hal::sim::load_world(o.world);
   Run r(o, sink, world);
   r.res.world = world.name;
+  const std::unique_ptr<TickObserver> observer = o.observe ? o.observe(r.ctl) : nullptr;
+  r.loop.observe(observer.get());
   if (!o.trip_from.empty() && !world.find_place(o.trip_from))
     throw std::runtime_error("unknown place '" + o.trip_from + "'");
   if (!o.trip_to.empty() && !world.find_place(o.trip_to)) throw std::runtime_error("unknown place '" + o.trip_to + "'");
@@ -379,6 +381,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o, const ExperimentSink
     if (!o.block.empty() && o.reopen_after >= 0 && t.index + 1 == o.reopen_after) r.sim.set_door(o.block, false);
   }
   r.res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  if (observer) observer->finish();
   if (!o.block.empty()) attempts_before_reroute(r);
   return r.res;
 }

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "controller/core/messages.hpp"
+#include "host/tick_observer.hpp"
 
 namespace magellan::host::sim {
 
@@ -33,6 +34,7 @@ struct ExperimentOptions {
   // start pose) to `to`.
   std::string trip_from;
   std::string trip_to;
+  ObserverFactory observe;  // watches every tick of the run, teaching included (--record)
 };
 
 struct TaskRecord {

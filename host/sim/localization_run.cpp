@@ -99,6 +99,27 @@ void collect(const controller::core::Controller& ctl, double correction_sum, Loc
   res.adapted_state_changes = ls.adapted_state_changes;
 }
 
+// What one event of the run tells: the leg driver's next goal, the registrations' rows and
+// tallies, the failsafes' events. s_err: the pose error before the tick.
+void record(const Event& e, const hal::sim::Simulator& simulator, LegDriver& driver, double s_err,
+            double* correction_sum, LocalizationRun& res) {
+  res.failsafes.record(e);
+  if (e.type() == EventType::kGoalReached) driver.reached();
+  if (e.type() == EventType::kGoalFailed) {
+    ++res.goals_failed;
+    driver.failed(simulator.truth().pose);
+  }
+  if (const auto* c = e.get<PoseCorrected>()) {
+    ++res.accepted;
+    *correction_sum += c->correction_m;
+    res.registrations.push_back(row_of(c->registration, simulator.stats().distance_m, c->correction_m, s_err));
+  }
+  if (const auto* r = e.get<RegistrationRejected>()) {
+    ++res.rejected;
+    res.registrations.push_back(row_of(r->registration, simulator.stats().distance_m, 0.0, s_err));
+  }
+}
+
 }  // namespace
 
 LocalizationRun run_localization(const hal::sim::World& world, const LocalizationRunOptions& o) {
@@ -141,23 +162,7 @@ LocalizationRun run_localization(const hal::sim::World& world, const Localizatio
     // The tick answers the frame the backend holds now: compare with the truth of that moment.
     const hal::Pose2 truth_world = simulator.truth().pose;
     const double s_err = res.samples.empty() ? 0.0 : res.samples.back().trans_err_m;
-    loop.step([&](const Event& e) {
-      res.failsafes.record(e);
-      if (e.type() == EventType::kGoalReached) driver.reached();
-      if (e.type() == EventType::kGoalFailed) {
-        ++res.goals_failed;
-        driver.failed(simulator.truth().pose);
-      }
-      if (const auto* c = e.get<PoseCorrected>()) {
-        ++res.accepted;
-        correction_sum += c->correction_m;
-        res.registrations.push_back(row_of(c->registration, simulator.stats().distance_m, c->correction_m, s_err));
-      }
-      if (const auto* r = e.get<RegistrationRejected>()) {
-        ++res.rejected;
-        res.registrations.push_back(row_of(r->registration, simulator.stats().distance_m, 0.0, s_err));
-      }
-    });
+    loop.step([&](const Event& e) { record(e, simulator, driver, s_err, &correction_sum, res); });
     const controller::core::Snapshot& s = ctl.snapshot();
     if (!s.active_room.valid()) continue;
     const hal::sim::Room* room = world.find_room(ctl.map().room(s.active_room).name.view());

@@ -47,6 +47,37 @@ TEST_CASE("the same run twice from one seed records byte-identical logs", "[inte
   CHECK(rep.exit_code == 0);
 }
 
+TEST_CASE("an experiment of 3 tasks and a trip over a stored map replay with every tick matched", "[integration]") {
+  AppFixture f;
+  const std::string log = f.file("e.mlog");
+  const ProgramRun rec = run_magellan({"experiment", "--world", "ncarai", "--tasks", "3", "--seed", "2", "--record", log});
+  INFO(rec.all());
+  REQUIRE(rec.exit_code == 0);
+  CHECK_THAT(rec.out, Catch::Contains("recorded the run into"));
+  const ProgramRun rep = run_magellan({"replay", log});
+  INFO(rep.all());
+  CHECK(rep.exit_code == 0);
+  CHECK_THAT(rep.out, Catch::Contains("experiment of ncarai") && Catch::Contains("all matched"));
+
+  // A trip learns into its database: the file after the run is not the map the run loaded.
+  const std::string db = f.file("lab.db"), before = f.file("lab_before.db"), trip = f.file("t.mlog");
+  REQUIRE(run_magellan({"teach", "--world", "ncarai", "--db", db}).exit_code == 0);
+  write_file(before, file_text(db));
+  const ProgramRun nav = run_magellan({"navigate", "--world", "ncarai", "--db", db, "--to", "office_west",
+                                       "--record", trip});
+  INFO(nav.all());
+  REQUIRE(nav.exit_code == 0);
+  const ProgramRun changed = run_magellan({"replay", trip});
+  INFO(changed.all());
+  CHECK(changed.exit_code != 0);
+  CHECK_THAT(changed.err, Catch::Contains("is not the one the log's run loaded") &&
+                              Catch::Contains("a copy taken before the run"));
+  const ProgramRun same = run_magellan({"replay", trip, "--db", before});
+  INFO(same.all());
+  CHECK(same.exit_code == 0);
+  CHECK_THAT(same.out, Catch::Contains("all matched"));
+}
+
 TEST_CASE("a flipped byte, a changed option and a cut log are each reported", "[integration]") {
   AppFixture f;
   const std::string db = f.taught_db();
