@@ -3,6 +3,7 @@
 // Dear ImGui, the loop (input, the frame's ticks, the windows, render), shutdown. With
 // --screenshot it draws into an off-screen framebuffer and exits after writing the PNG.
 #include <GL/gl.h>
+#include <malloc.h>
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -115,6 +116,12 @@ int run(GLFWwindow* window, const Options& opt, Session& session, std::optional<
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A software renderer (Mesa's llvmpipe under Xvfb) allocates and frees megabytes a frame;
+  // glibc's default gives memory freed at the top of the heap back to the system past 128 KiB,
+  // so frame after frame paid the page faults of taking it again (at 10x with every window
+  // open, half the frame time: docs/console.md, "Frame time"). Keep up to 64 MiB of it.
+  mallopt(M_TRIM_THRESHOLD, 64 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
   // Options, the script and the model: all of it fails before a window opens.
   Options opt;
   CLI::App app{"magellan-console " MAGELLAN_VERSION
