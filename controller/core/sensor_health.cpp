@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hal/rng.hpp"
+#include "hal/word_hash.hpp"
 
 namespace magellan::controller::core {
 
@@ -173,6 +174,7 @@ void SensorHealth::observe(const hal::SensorFrame& f, double distance_m, double 
     note(ir, i, change, c.why);
     if (change) mask_.ir = static_cast<std::uint16_t>(c.out ? mask_.ir | (1u << i) : mask_.ir & ~(1u << i));
   }
+  laser_used_ = std::max(laser_used_, std::min<int>(f.laser_count, hal::kMaxLaserRays));
   for (int k = 0; k < std::min<int>(f.laser_count, hal::kMaxLaserRays); ++k) {
     Channel& c = laser_[static_cast<std::size_t>(k)];
     const int change = watch(c, f.laser_range_m[static_cast<std::size_t>(k)], robot_.laser.min_range_m,
@@ -189,21 +191,25 @@ void SensorHealth::observe(const hal::SensorFrame& f, double distance_m, double 
 
 std::uint64_t SensorHealth::state_hash() const {
   hal::Fnv1a h;
-  auto add = [&h](const Channel& c) {
-    h.add(c.ref_m);
-    h.add(c.same);
-    h.add(c.same_lo);
-    h.add(c.same_hi);
-    h.add(c.blank);
-    h.add(c.blank_lo);
-    h.add(c.blank_hi);
-    h.add(c.peers_at);
-    h.add(c.out);
-    h.add(c.why);
+  hal::WordHash w;
+  auto add = [&w](const Channel& c) {
+    w.add(c.ref_m);
+    w.add(c.same);
+    w.add(c.same_lo);
+    w.add(c.same_hi);
+    w.add(c.blank);
+    w.add(c.blank_lo);
+    w.add(c.blank_hi);
+    w.add(c.peers_at);
+    w.add(c.out);
+    w.add(c.why);
   };
   for (const Channel& c : sonar_) add(c);
   for (const Channel& c : ir_) add(c);
-  for (const Channel& c : laser_) add(c);
+  // Channels no frame has reached are as constructed: hashing them would say nothing.
+  for (int k = 0; k < laser_used_; ++k) add(laser_[static_cast<std::size_t>(k)]);
+  h.add(w.value());
+  h.add(laser_used_);
   h.add(heading_);
   h.add(turret_prev_);
   h.add(seen_sonar_);

@@ -101,6 +101,7 @@ class SensorHealth {
   std::array<Channel, hal::kSonarCount> sonar_{};
   std::array<Channel, hal::kIrCount> ir_{};
   std::array<Channel, hal::kMaxLaserRays> laser_{};
+  int laser_used_ = 0;  // laser channels a frame has reached (the rest are as constructed)
   grid::SensorMask mask_;
   bool started_ = false;
   double turret_prev_ = 0.0;

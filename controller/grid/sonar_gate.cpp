@@ -3,10 +3,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
 #include "hal/rng.hpp"
+#include "hal/word_hash.hpp"
 
 namespace magellan::controller::grid {
 namespace {
@@ -91,12 +93,19 @@ std::uint64_t SonarGate::state_hash() const {
   hal::Fnv1a h;
   h.add(centre_);
   h.add(count_);
+  hal::WordHash w;
   for (int i = 0; i < count_; ++i) {
-    h.add(held_[static_cast<std::size_t>(i)].sensor);
-    h.add(held_[static_cast<std::size_t>(i)].range_m);
-    h.add(held_[static_cast<std::size_t>(i)].transducer);
+    const Reading& r = held_[static_cast<std::size_t>(i)];
+    w.add(r.sensor.x), w.add(r.sensor.y), w.add(r.sensor.theta), w.add(r.range_m), w.add(r.transducer);
   }
-  h.add_bytes(nearest_.data(), sizeof(float) * nearest_.size());
+  // The laser bins, two a word.
+  for (std::size_t i = 0; i + 1 < nearest_.size(); i += 2) {
+    std::uint64_t pair = 0;
+    std::memcpy(&pair, &nearest_[i], sizeof pair);
+    w.add(pair);
+  }
+  if (nearest_.size() % 2 != 0) w.add(nearest_.back());
+  h.add(w.value());
   return h.value();
 }
 

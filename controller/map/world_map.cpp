@@ -1,6 +1,7 @@
 #include "controller/map/world_map.hpp"
 
 #include "hal/rng.hpp"
+#include "hal/word_hash.hpp"
 
 namespace magellan::controller::map {
 
@@ -211,47 +212,51 @@ void WorldMap::clear_similarity(PlaceId place) {
 }
 
 std::uint64_t WorldMap::state_hash() const {
-  hal::Fnv1a h;
+  hal::Fnv1a h;  // the names, byte by byte
+  hal::WordHash w;  // everything else, a word a value (the hash runs every tick)
   for (int i = 0; i < room_count_; ++i) {
     h.add_bytes(rooms_[i].name.c_str(), rooms_[i].name.view().size());
-    h.add(rooms_[i].grid.state_hash());
-    h.add(static_cast<int>(rooms_[i].mapped));
-    h.add(rooms_[i].viewpoints);
+    w.add(rooms_[i].grid.state_hash());
+    w.add(rooms_[i].mapped);
+    w.add(rooms_[i].viewpoints);
   }
   for (int i = 0; i < place_count_; ++i) {
     const Place& p = places_[i];
     h.add_bytes(p.name.c_str(), p.name.view().size());
-    h.add(p.room.value);
-    h.add(p.pose_in_room.x);
-    h.add(p.pose_in_room.y);
-    h.add(p.pose_in_room.theta);
-    h.add(p.grid.state_hash());
-    h.add(p.similar_count);
-    h.add(p.similarity_complete);
-    for (int i = 0; i < p.similar_count; ++i) {
-      const Similarity& x = p.similar[i];
-      h.add(x.other.value);
-      h.add(x.score);
-      h.add(x.self_score);
-      h.add(x.known);
-      h.add(x.transform);
+    w.add(p.room.value);
+    w.add(p.pose_in_room.x);
+    w.add(p.pose_in_room.y);
+    w.add(p.pose_in_room.theta);
+    w.add(p.grid.state_hash());
+    w.add(p.similar_count);
+    w.add(p.similarity_complete);
+    for (int k = 0; k < p.similar_count; ++k) {
+      const Similarity& x = p.similar[k];
+      w.add(x.other.value);
+      w.add(x.score);
+      w.add(x.self_score);
+      w.add(x.known);
+      w.add(x.transform.x);
+      w.add(x.transform.y);
+      w.add(x.transform.theta);
     }
   }
   for (int i = 0; i < transform_count_; ++i) {
     const RoomTransform& t = transforms_[i];
-    h.add(t.from.value);
-    h.add(t.to.value);
-    h.add(t.from_to.x);
-    h.add(t.from_to.y);
-    h.add(t.from_to.theta);
+    w.add(t.from.value);
+    w.add(t.to.value);
+    w.add(t.from_to.x);
+    w.add(t.from_to.y);
+    w.add(t.from_to.theta);
   }
   for (int i = 0; i < link_count_; ++i) {
-    h.add(links_[i].from.value);
-    h.add(links_[i].to.value);
-    h.add(links_[i].confidence);
-    h.add(links_[i].successes);
-    h.add(links_[i].failures);
+    w.add(links_[i].from.value);
+    w.add(links_[i].to.value);
+    w.add(links_[i].confidence);
+    w.add(links_[i].successes);
+    w.add(links_[i].failures);
   }
+  h.add(w.value());
   return h.value();
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hal/rng.hpp"
+#include "hal/word_hash.hpp"
 
 namespace magellan::controller::navigation {
 
@@ -82,7 +83,9 @@ double ObstacleMemory::nearest(hal::Vec2 q) const {
 
 std::uint64_t ObstacleMemory::state_hash() const {
   hal::Fnv1a h;
-  for (const ObstaclePoint& p : points_) h.add(p.p), h.add(p.t_us);
+  hal::WordHash w;
+  for (const ObstaclePoint& p : points_) w.add(p.p.x), w.add(p.p.y), w.add(p.t_us), w.add(p.source);
+  h.add(w.value());
   h.add(next_);
   return h.value();
 }

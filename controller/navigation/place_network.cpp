@@ -5,7 +5,7 @@
 #include <functional>
 #include <limits>
 
-#include "hal/rng.hpp"
+#include "hal/word_hash.hpp"
 
 namespace magellan::controller::navigation {
 
@@ -163,9 +163,9 @@ int PlaceNetwork::recover(map::WorldMap& m, std::uint64_t now_us, LinkChange* ou
 }
 
 std::uint64_t PlaceNetwork::state_hash() const {
-  hal::Fnv1a h;
-  for (std::size_t i = 0; i < last_us_.size(); ++i) h.add(last_us_[i]);
-  return h.value();
+  hal::WordHash w;
+  for (const auto t : last_us_) w.add(t);
+  return w.value();
 }
 
 }  // namespace magellan::controller::navigation

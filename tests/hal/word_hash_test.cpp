@@ -1,0 +1,42 @@
+// hal::WordHash, the word-at-a-time hash of the state hashes that run every tick.
+#include <catch2/catch.hpp>
+
+#include <cstdint>
+
+#include "hal/word_hash.hpp"
+
+using magellan::hal::WordHash;
+
+namespace {
+
+enum class Kind : std::uint8_t { kA, kB };
+
+std::uint64_t hash_of(float f, int i, double d, bool b, Kind k) {
+  WordHash w;
+  w.add(f);
+  w.add(i);
+  w.add(d);
+  w.add(b);
+  w.add(k);
+  return w.value();
+}
+
+}  // namespace
+
+TEST_CASE("the word hash is the same for the same values and changes with any one of them", "[unit]") {
+  const std::uint64_t base = hash_of(1.5f, 7, -2.25, false, Kind::kA);
+  CHECK(hash_of(1.5f, 7, -2.25, false, Kind::kA) == base);
+  CHECK(hash_of(1.5000001f, 7, -2.25, false, Kind::kA) != base);
+  CHECK(hash_of(1.5f, 8, -2.25, false, Kind::kA) != base);
+  CHECK(hash_of(1.5f, 7, -2.2500000000000004, false, Kind::kA) != base);
+  CHECK(hash_of(1.5f, 7, -2.25, true, Kind::kA) != base);
+  CHECK(hash_of(1.5f, 7, -2.25, false, Kind::kB) != base);
+  CHECK(WordHash{}.value() != base);
+}
+
+TEST_CASE("the word hash depends on the order of the values", "[unit]") {
+  WordHash ab, ba;
+  ab.add(1), ab.add(2);
+  ba.add(2), ba.add(1);
+  CHECK(ab.value() != ba.value());
+}
