@@ -9,8 +9,13 @@ namespace {
 std::string sensors(cc::SensorKind kind, int first, int count) {
   std::string s = cc::to_string(kind);
   if (count == 0) return s;
-  s += " " + std::to_string(first);
-  if (count > 1) s += "-" + std::to_string(first + count - 1);
+  // Appended piece by piece: `" " + std::to_string(...)` draws a false -Wrestrict from GCC 12.
+  s += ' ';
+  s += std::to_string(first);
+  if (count > 1) {
+    s += '-';
+    s += std::to_string(first + count - 1);
+  }
   return s;
 }
 
