@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -149,19 +150,14 @@ void run(ExperimentArgs& a) {
   a.o.task_limit = a.tasks == "all" ? 0 : std::stoi(a.tasks);
   if (a.o.task_limit < 0 || a.o.repeat < 1) throw std::runtime_error("--tasks and --repeat must be positive");
   a.o.observe = recorder(a.record, "experiment", a.o.world, a.o.seed, a.o.db);
-  std::ofstream events;
-  if (!a.events.empty()) {
-    events.open(a.events);
-    if (!events) throw std::runtime_error("cannot write " + a.events);
-  }
+  std::ostringstream events;
   const ExperimentResult r = host::sim::run_experiment(
       a.o, a.events.empty() ? host::sim::ExperimentSink{}
                             : [&events](int task, const controller::core::Event&, const std::string& text) {
                                 if (!text.empty()) events << "task " << task + 1 << ' ' << text << '\n';
                               });
   if (!a.events.empty()) {
-    events.flush();
-    if (!events) throw std::runtime_error("writing " + a.events + " failed");
+    host::write_text(a.events, events.str());
     std::cout << "wrote the events into " << a.events << '\n';
   }
   std::cout << (r.loaded ? "map loaded from " + a.o.db

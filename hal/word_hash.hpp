@@ -1,10 +1,12 @@
 // FNV-1a over 64-bit words: each value of up to 8 bytes, zero-extended, is one step (a multiply
 // per value instead of one per byte), the values dealt round four independent lanes so that
-// the multiplies need not wait for each other, the lanes and the count folded at the end. For the state hashes of arrays that change every tick --
-// sensor health's channels, the obstacle memory, the sonar gate's bins -- where hashing byte by
-// byte cost a fifth of a recorded run's processor time. Not the same hash as Fnv1a.
+// the multiplies need not wait for each other, the lanes and the count folded at the end. For
+// the state hashes of what changes every tick -- evidence grids' cells, sensor health's
+// channels, the obstacle memory, the sonar gate's bins -- where hashing byte by byte cost a
+// fifth of a recorded run's processor time. Not the same hash as Fnv1a.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
@@ -21,6 +23,23 @@ class WordHash {
     std::uint64_t& lane = lanes_[n_++ & 3u];
     lane = (lane ^ w) * kPrime;
   }
+  // The bytes [data, data + n) as words of 8, the last one zero-padded.
+  void add_words(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (; n >= 8; p += 8, n -= 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p, 8);
+      add(w);
+    }
+    if (n > 0) {
+      std::uint64_t w = 0;
+      std::memcpy(&w, p, n);
+      add(w);
+    }
+  }
+  // The lanes before the fold, for a hash that folds them its own way (the evidence grid's,
+  // whose values recorded logs hold).
+  const std::uint64_t (&lanes() const)[4] { return lanes_; }
   std::uint64_t value() const {
     std::uint64_t h = 0xCBF29CE484222325ull;
     for (const std::uint64_t l : lanes_) h = (h ^ l) * kPrime;

@@ -174,8 +174,9 @@ void SensorHealth::observe(const hal::SensorFrame& f, double distance_m, double 
     note(ir, i, change, c.why);
     if (change) mask_.ir = static_cast<std::uint16_t>(c.out ? mask_.ir | (1u << i) : mask_.ir & ~(1u << i));
   }
-  laser_used_ = std::max(laser_used_, std::min<int>(f.laser_count, hal::kMaxLaserRays));
-  for (int k = 0; k < std::min<int>(f.laser_count, hal::kMaxLaserRays); ++k) {
+  const int rays = std::min<int>(f.laser_count, hal::kMaxLaserRays);
+  laser_used_ = std::max(laser_used_, rays);
+  for (int k = 0; k < rays; ++k) {
     Channel& c = laser_[static_cast<std::size_t>(k)];
     const int change = watch(c, f.laser_range_m[static_cast<std::size_t>(k)], robot_.laser.min_range_m,
                              robot_.laser.max_range_m, true, seen_laser_);

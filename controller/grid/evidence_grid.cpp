@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
 #include "hal/rng.hpp"
+#include "hal/word_hash.hpp"
 
 namespace magellan::controller::grid {
 
@@ -72,22 +72,16 @@ int EvidenceGrid::count(CellState s) const {
 
 namespace {
 
-// The cells 8 bytes at a time in four independent FNV-1a lanes (a byte at a time is a
-// multiply per byte, and the short-term grids change every tick), folded into h.
+// The cells 8 bytes at a time in the four lanes of hal::WordHash (a byte at a time is a
+// multiply per byte, and the short-term grids change every tick), whole groups of four words
+// only; the lanes, the rest of the bytes and the count folded into h.
 void add_cells(hal::Fnv1a& h, const std::vector<std::int16_t>& cells) {
-  constexpr std::uint64_t kPrime = 0x100000001B3ull;
-  std::uint64_t lane[4] = {0xCBF29CE484222325ull, 0x84222325CBF29CE4ull, 0x9E3779B97F4A7C15ull, 0xC2B2AE3D27D4EB4Full};
+  hal::WordHash w;
   const std::size_t bytes = cells.size() * sizeof(std::int16_t);
-  const auto* p = reinterpret_cast<const unsigned char*>(cells.data());
-  std::size_t i = 0;
-  for (; i + 32 <= bytes; i += 32)
-    for (int k = 0; k < 4; ++k) {
-      std::uint64_t w;
-      std::memcpy(&w, p + i + 8 * k, 8);
-      lane[k] = (lane[k] ^ w) * kPrime;
-    }
-  for (const std::uint64_t l : lane) h.add(l);
-  h.add_bytes(p + i, bytes - i);
+  const std::size_t grouped = bytes / 32 * 32;
+  w.add_words(cells.data(), grouped);
+  for (const std::uint64_t l : w.lanes()) h.add(l);
+  h.add_bytes(reinterpret_cast<const unsigned char*>(cells.data()) + grouped, bytes - grouped);
   h.add(bytes);
 }
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -98,13 +97,7 @@ std::uint64_t SonarGate::state_hash() const {
     const Reading& r = held_[static_cast<std::size_t>(i)];
     w.add(r.sensor.x), w.add(r.sensor.y), w.add(r.sensor.theta), w.add(r.range_m), w.add(r.transducer);
   }
-  // The laser bins, two a word.
-  for (std::size_t i = 0; i + 1 < nearest_.size(); i += 2) {
-    std::uint64_t pair = 0;
-    std::memcpy(&pair, &nearest_[i], sizeof pair);
-    w.add(pair);
-  }
-  if (nearest_.size() % 2 != 0) w.add(nearest_.back());
+  w.add_words(nearest_.data(), sizeof(float) * nearest_.size());  // the laser bins, two a word
   h.add(w.value());
   return h.value();
 }

@@ -40,3 +40,12 @@ TEST_CASE("the word hash depends on the order of the values", "[unit]") {
   ba.add(2), ba.add(1);
   CHECK(ab.value() != ba.value());
 }
+
+TEST_CASE("the word hash takes bytes as words of 8, the last one zero-padded", "[unit]") {
+  const unsigned char bytes[12] = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12};
+  WordHash words, one_by_one;
+  words.add_words(bytes, sizeof bytes);
+  one_by_one.add(std::uint64_t{0x0807060504030201ull});
+  one_by_one.add(std::uint64_t{0x0C0B0A09ull});
+  CHECK(words.value() == one_by_one.value());
+}
