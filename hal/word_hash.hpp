@@ -26,6 +26,24 @@ class WordHash {
   // The bytes [data, data + n) as words of 8, the last one zero-padded.
   void add_words(const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
+    for (; n >= 8 && (n_ & 3u) != 0; p += 8, n -= 8) {
+      std::uint64_t w;
+      std::memcpy(&w, p, 8);
+      add(w);
+    }
+    // Whole rounds of the four lanes with the lanes in registers: the same steps as add().
+    if (n >= 32) {
+      std::uint64_t l0 = lanes_[0], l1 = lanes_[1], l2 = lanes_[2], l3 = lanes_[3];
+      for (; n >= 32; p += 32, n -= 32, n_ += 4) {
+        std::uint64_t w[4];
+        std::memcpy(w, p, 32);
+        l0 = (l0 ^ w[0]) * kPrime;
+        l1 = (l1 ^ w[1]) * kPrime;
+        l2 = (l2 ^ w[2]) * kPrime;
+        l3 = (l3 ^ w[3]) * kPrime;
+      }
+      lanes_[0] = l0, lanes_[1] = l1, lanes_[2] = l2, lanes_[3] = l3;
+    }
     for (; n >= 8; p += 8, n -= 8) {
       std::uint64_t w;
       std::memcpy(&w, p, 8);

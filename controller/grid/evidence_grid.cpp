@@ -2,6 +2,7 @@
 #include "controller/grid/evidence_grid.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -35,6 +36,19 @@ EvidenceGrid::EvidenceGrid(const EvidenceGridOptions& options) : options_(option
   base::validate(options_, "grid option");
   cells_.assign(static_cast<std::size_t>(options_.width) * options_.height,
                 static_cast<std::int16_t>(options_.prior_log_odds));
+  tiles_x_ = (options_.width + kTile - 1) >> kTileShift;
+  tiles_y_ = (options_.height + kTile - 1) >> kTileShift;
+  const std::size_t tiles = static_cast<std::size_t>(tiles_x_) * tiles_y_;
+  tile_hash_.assign(tiles, 0);
+  dirty_.assign((tiles + 63) / 64, 0);
+  mark_all();
+}
+
+void EvidenceGrid::mark_all() {
+  const std::size_t tiles = tile_hash_.size();
+  std::fill(dirty_.begin(), dirty_.end(), ~std::uint64_t{0});
+  if (tiles % 64 != 0) dirty_.back() = (std::uint64_t{1} << (tiles % 64)) - 1;
+  hash_stale_ = true;
 }
 
 std::optional<Cell> EvidenceGrid::world_to_cell(hal::Vec2 p) const {
@@ -46,7 +60,7 @@ std::optional<Cell> EvidenceGrid::world_to_cell(hal::Vec2 p) const {
 
 void EvidenceGrid::clear() {
   std::fill(cells_.begin(), cells_.end(), static_cast<std::int16_t>(options_.prior_log_odds));
-  hash_stale_ = true;
+  mark_all();
 }
 
 bool EvidenceGrid::same_geometry(const EvidenceGrid& o) const {
@@ -60,7 +74,7 @@ bool EvidenceGrid::same_geometry(const EvidenceGrid& o) const {
 bool EvidenceGrid::copy_from(const EvidenceGrid& other) {
   if (!same_geometry(other)) return false;
   std::copy(other.cells_.begin(), other.cells_.end(), cells_.begin());
-  hash_stale_ = true;
+  mark_all();
   return true;
 }
 
@@ -70,25 +84,31 @@ int EvidenceGrid::count(CellState s) const {
   return n;
 }
 
-namespace {
-
-// The cells 8 bytes at a time in the four lanes of hal::WordHash (a byte at a time is a
-// multiply per byte, and the short-term grids change every tick), whole groups of four words
-// only; the lanes, the rest of the bytes and the count folded into h.
-void add_cells(hal::Fnv1a& h, const std::vector<std::int16_t>& cells) {
-  hal::WordHash w;
-  const std::size_t bytes = cells.size() * sizeof(std::int16_t);
-  const std::size_t grouped = bytes / 32 * 32;
-  w.add_words(cells.data(), grouped);
-  for (const std::uint64_t l : w.lanes()) h.add(l);
-  h.add_bytes(reinterpret_cast<const unsigned char*>(cells.data()) + grouped, bytes - grouped);
-  h.add(bytes);
+// One tile's cells a row at a time, 8 bytes a step in the lanes of hal::WordHash (a byte at a
+// time is a multiply per byte); the tiles at the right and top edges may be narrower.
+std::uint64_t EvidenceGrid::tile_hash(int tile) const {
+  const int tx = tile % tiles_x_;
+  const int ty = tile / tiles_x_;
+  const int x0 = tx << kTileShift;
+  const int y0 = ty << kTileShift;
+  const int w = std::min(kTile, options_.width - x0);
+  const int h = std::min(kTile, options_.height - y0);
+  hal::WordHash hash;
+  for (int y = y0; y < y0 + h; ++y) {
+    hash.add_words(cells_.data() + index(x0, y), static_cast<std::size_t>(w) * sizeof(std::int16_t));
+  }
+  return hash.value();
 }
-
-}  // namespace
 
 std::uint64_t EvidenceGrid::state_hash() const {
   if (!hash_stale_) return hash_;
+  for (std::size_t word = 0; word < dirty_.size(); ++word) {
+    for (std::uint64_t bits = dirty_[word]; bits != 0; bits &= bits - 1) {
+      const int tile = static_cast<int>(word * 64) + std::countr_zero(bits);
+      tile_hash_[static_cast<std::size_t>(tile)] = tile_hash(tile);
+    }
+    dirty_[word] = 0;
+  }
   hal::Fnv1a h;
   h.add(options_.width);
   h.add(options_.height);
@@ -96,7 +116,9 @@ std::uint64_t EvidenceGrid::state_hash() const {
   h.add(options_.prior_log_odds);
   h.add(options_.min_log_odds);
   h.add(options_.max_log_odds);
-  add_cells(h, cells_);
+  hal::WordHash tiles;
+  tiles.add_words(tile_hash_.data(), tile_hash_.size() * sizeof(std::uint64_t));
+  h.add(tiles.value());
   hash_ = h.value();
   hash_stale_ = false;
   return hash_;

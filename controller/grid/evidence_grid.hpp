@@ -83,7 +83,7 @@ class EvidenceGrid {
     v = v < options_.min_log_odds ? options_.min_log_odds : v;
     v = v > options_.max_log_odds ? options_.max_log_odds : v;
     c = static_cast<std::int16_t>(v);
-    hash_stale_ = true;
+    mark(cx, cy);
   }
   // Sets a cell directly (clamped); for building grids in tests and importing stored grids.
   void set_log_odds(int cx, int cy, int value) {
@@ -91,7 +91,7 @@ class EvidenceGrid {
                   : value > options_.max_log_odds ? options_.max_log_odds
                                                   : value;
     cells_[index(cx, cy)] = static_cast<std::int16_t>(v);
-    hash_stale_ = true;
+    mark(cx, cy);
   }
   // Row-major cells, index cy * width + cx.
   const std::int16_t* data() const { return cells_.data(); }
@@ -118,14 +118,29 @@ class EvidenceGrid {
   bool same_geometry(const EvidenceGrid& other) const;
 
   int count(CellState s) const;
-  // A hash of geometry and cells, for state hashes that logs and tests compare. Kept until a
-  // cell changes: a replay recorder hashes the controller every tick, and most grids (rooms,
-  // places) change seldom.
+  // A hash of geometry and cells, for state hashes that logs and tests compare. A replay
+  // recorder hashes the controller every tick: the grid keeps a hash per tile of kTile x kTile
+  // cells and a bit per tile that a change sets, and hashes again only the tiles changed since
+  // (a short-term grid being fused changes a few tiles a tick; rooms and places seldom change).
   std::uint64_t state_hash() const;
+  static constexpr int kTileShift = 4;
+  static constexpr int kTile = 1 << kTileShift;  // tile side in cells
 
  private:
+  void mark(int cx, int cy) {
+    const int t = (cy >> kTileShift) * tiles_x_ + (cx >> kTileShift);
+    dirty_[static_cast<std::size_t>(t) >> 6] |= std::uint64_t{1} << (t & 63);
+    hash_stale_ = true;
+  }
+  void mark_all();
+  std::uint64_t tile_hash(int tile) const;
+
   EvidenceGridOptions options_;
   std::vector<std::int16_t> cells_;
+  int tiles_x_ = 0;
+  int tiles_y_ = 0;
+  mutable std::vector<std::uint64_t> tile_hash_;  // a hash per tile, row-major
+  mutable std::vector<std::uint64_t> dirty_;      // a bit per tile changed since its hash
   mutable std::uint64_t hash_ = 0;
   mutable bool hash_stale_ = true;
 };

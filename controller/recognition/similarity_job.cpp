@@ -1,5 +1,7 @@
 #include "controller/recognition/similarity_job.hpp"
 
+#include <cstring>
+
 #include "hal/rng.hpp"
 
 namespace magellan::controller::recognition {
@@ -112,8 +114,19 @@ std::uint64_t SimilarityJob::state_hash() const {
   h.add(rotating_);
   h.add(rotated_.built());
   h.add(search_.evaluations_so_far());
-  for (std::size_t i = 0; i < stale_.size(); ++i)
-    if (stale_[i]) h.add(i);
+  // The stale pairs' indices; eight flags a step past the runs of none (a recorder hashes
+  // this every tick, and the matrix is max_places squared).
+  const std::uint8_t* flags = stale_.data();
+  const std::size_t n = stale_.size();
+  for (std::size_t i = 0; i < n;) {
+    std::uint64_t word = 0;
+    if (i + 8 <= n && (std::memcpy(&word, flags + i, 8), word == 0)) {
+      i += 8;
+      continue;
+    }
+    if (flags[i]) h.add(i);
+    ++i;
+  }
   return h.value();
 }
 

@@ -90,7 +90,26 @@ std::string_view LogReader::frame(const std::string& what) {
   if (n > kMaxRecordBytes)
     throw LogError(where(ticks_, at_) + ": length " + std::to_string(n) + " is beyond the limit of " +
                    std::to_string(kMaxRecordBytes) + " bytes (a damaged log)");
-  if (n == 0) throw LogError(where(ticks_, at_) + ": length 0 (a record holds at least its kind)");
+  if (n == 0) {
+    // The writer reserves zeros ahead and stores a record's length after the rest of it: a
+    // zero length followed by zeros, or by one record's bytes and then zeros, is where a
+    // writer that was not closed stopped.
+    const std::size_t last = b.find_last_not_of('\0');
+    if (last == std::string_view::npos || last < at_) {
+      tail_ = LogTail::kCut;
+      tail_note_ = in_header_ ? "is missing: the writer stopped before writing it"
+                              : "ends after tick record " + std::to_string(ticks_) +
+                                    " without an end record (not closed normally; " + std::to_string(left) +
+                                    " bytes reserved ahead and never written follow)";
+      return {};
+    }
+    if (last + 4 < b.size() && last - at_ < std::size_t{kMaxRecordBytes} + kFramingBytes) {
+      tail_ = LogTail::kPartial;
+      tail_note_ = "was being written when the writer stopped (its length not yet stored)";
+      return {};
+    }
+    throw LogError(where(ticks_, at_) + ": length 0 (a record holds at least its kind)");
+  }
   if (left < n + kFramingBytes) {
     tail_ = LogTail::kPartial;
     tail_note_ = "is cut short: " + std::to_string(left) + " of its " + std::to_string(n + kFramingBytes) + " bytes";

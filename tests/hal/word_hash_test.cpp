@@ -49,3 +49,30 @@ TEST_CASE("the word hash takes bytes as words of 8, the last one zero-padded", "
   one_by_one.add(std::uint64_t{0x0C0B0A09ull});
   CHECK(words.value() == one_by_one.value());
 }
+
+TEST_CASE("add_words gives the hash of adding its words one by one, from any lane and length", "[unit]") {
+  unsigned char bytes[203];
+  for (std::size_t i = 0; i < sizeof bytes; ++i) bytes[i] = static_cast<unsigned char>(i * 37 + 11);
+  for (int before = 0; before < 5; ++before) {
+    for (std::size_t n : {0u, 7u, 8u, 31u, 32u, 33u, 64u, 95u, 203u}) {
+      WordHash words, one_by_one;
+      for (int k = 0; k < before; ++k) words.add(k), one_by_one.add(k);
+      words.add_words(bytes, n);
+      std::size_t i = 0;
+      for (; i + 8 <= n; i += 8) {
+        std::uint64_t w = 0;
+        for (int b = 7; b >= 0; --b) w = (w << 8) | bytes[i + static_cast<std::size_t>(b)];
+        one_by_one.add(w);
+      }
+      if (i < n) {
+        std::uint64_t w = 0;
+        for (std::size_t b = n; b-- > i;) w = (w << 8) | bytes[b];
+        one_by_one.add(w);
+      }
+      INFO(before << " values before, " << n << " bytes");
+      CHECK(words.value() == one_by_one.value());
+      CHECK(words.lanes()[0] == one_by_one.lanes()[0]);
+      CHECK(words.lanes()[3] == one_by_one.lanes()[3]);
+    }
+  }
+}

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "controller/grid/evidence_grid.hpp"
+#include "hal/rng.hpp"
 
 using magellan::controller::grid::Cell;
 using magellan::controller::grid::CellState;
@@ -85,6 +86,37 @@ TEST_CASE("clear, copy_from and state hash", "[unit]") {
   EvidenceGrid c(small);
   CHECK_FALSE(c.copy_from(b));
   CHECK(c.state_hash() != empty_hash);  // geometry is part of the hash
+}
+
+TEST_CASE("the tiled state hash, kept between changes, equals one computed afresh", "[unit]") {
+  // A grid whose sides are not whole tiles, so that the edge tiles are narrower.
+  EvidenceGridOptions o;
+  o.width = 2 * EvidenceGrid::kTile + 5;
+  o.height = 3 * EvidenceGrid::kTile + 1;
+  EvidenceGrid kept(o);
+  std::uint64_t previous = kept.state_hash();
+  magellan::hal::Rng rng(7);
+  for (int step = 0; step < 400; ++step) {
+    const int x = static_cast<int>(rng.next() % static_cast<std::uint64_t>(o.width));
+    const int y = static_cast<int>(rng.next() % static_cast<std::uint64_t>(o.height));
+    kept.add(x, y, step % 2 == 0 ? 7 : -3);
+    const std::uint64_t now = kept.state_hash();
+    INFO("step " << step << " cell " << x << "," << y);
+    CHECK(now != previous);  // every change reaches the hash, edge tiles' too
+    previous = now;
+    if (step % 50 == 0) {
+      EvidenceGrid fresh(o);
+      for (int cy = 0; cy < o.height; ++cy) {
+        for (int cx = 0; cx < o.width; ++cx) fresh.set_log_odds(cx, cy, kept.log_odds(cx, cy));
+      }
+      CHECK(fresh.state_hash() == now);
+    }
+  }
+  // The same values in two cells of one tile, swapped, give another hash.
+  EvidenceGrid a(o), b(o);
+  a.set_log_odds(1, 0, 5);
+  b.set_log_odds(0, 1, 5);
+  CHECK(a.state_hash() != b.state_hash());
 }
 
 TEST_CASE("invalid grid options are rejected at construction", "[unit]") {

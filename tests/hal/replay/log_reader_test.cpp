@@ -3,6 +3,12 @@
 // flipped bit, a length beyond the limit (docs/replay.md).
 #include <catch2/catch.hpp>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -13,6 +19,7 @@
 #include "hal/replay/header_codec.hpp"
 #include "hal/replay/log_reader.hpp"
 #include "hal/replay/log_writer.hpp"
+#include "hal/rng.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace magellan::hal::replay {
@@ -39,10 +46,7 @@ SensorFrame frame_at(std::uint32_t i) {
   return f;
 }
 
-// A log of `ticks` tick records (commands: "ab" bytes, counted as 0), closed or not.
-std::string write_log(const test::TempDir& dir, int ticks, bool close = true) {
-  const std::string path = dir.file("t.mlog");
-  LogWriter w(path, 4096);
+std::vector<std::uint8_t> header_record() {
   LogHeader h;
   h.program_version = "9.9";
   h.command = "localize";
@@ -54,27 +58,44 @@ std::string write_log(const test::TempDir& dir, int ticks, bool close = true) {
   std::vector<std::uint8_t> b;
   ByteWriter bw(b);
   encode(bw, h);
-  w.write(b);
-  for (int i = 0; i < ticks; ++i) {
-    b.clear();
-    bw.u8(static_cast<std::uint8_t>(RecordKind::kTick));
-    bw.u64(static_cast<std::uint64_t>(i));
-    encode(bw, frame_at(static_cast<std::uint32_t>(i)));
-    CommandFrame c;
-    c.timestamp_us = 100000ull * static_cast<std::uint64_t>(i);
-    c.translation_mps = 0.4;
-    c.define_position = i == 2;
-    encode(bw, c);
-    bw.u64(0xABCDEF00ull + static_cast<std::uint64_t>(i));
-    bw.u16(0);
-    w.write(b);
-  }
-  if (close) {
-    b.clear();
-    bw.u8(static_cast<std::uint8_t>(RecordKind::kEnd));
-    bw.u64(static_cast<std::uint64_t>(ticks));
-    w.write(b);
-    w.close();
+  return b;
+}
+
+void tick_record(std::vector<std::uint8_t>& b, int i) {
+  b.clear();
+  ByteWriter bw(b);
+  bw.u8(static_cast<std::uint8_t>(RecordKind::kTick));
+  bw.u64(static_cast<std::uint64_t>(i));
+  encode(bw, frame_at(static_cast<std::uint32_t>(i)));
+  CommandFrame c;
+  c.timestamp_us = 100000ull * static_cast<std::uint64_t>(i);
+  c.translation_mps = 0.4;
+  c.define_position = i == 2;
+  encode(bw, c);
+  bw.u64(0xABCDEF00ull + static_cast<std::uint64_t>(i));
+  bw.u16(0);
+}
+
+// A log of `ticks` tick records (commands: "ab" bytes, counted as 0), closed (an end record)
+// or not (the writer destroyed without one).
+std::string write_log(const test::TempDir& dir, int ticks, bool close = true) {
+  const std::string path = dir.file("t.mlog");
+  {
+    LogWriter w(path, 4096);
+    w.write(header_record());
+    std::vector<std::uint8_t> b;
+    for (int i = 0; i < ticks; ++i) {
+      tick_record(b, i);
+      w.write(b);
+    }
+    if (close) {
+      b.clear();
+      ByteWriter bw(b);
+      bw.u8(static_cast<std::uint8_t>(RecordKind::kEnd));
+      bw.u64(static_cast<std::uint64_t>(ticks));
+      w.write(b);
+      w.close();
+    }
   }
   return file_text(path);
 }
@@ -188,6 +209,79 @@ TEST_CASE("records out of order, a bad end record and bytes after it are refused
   std::string extra = log + "x";
   CHECK_THAT(error_of(extra), Catch::Contains("bytes after the end record"));
   CHECK_THAT(error_of(log + log.substr(kPreambleBytes)), Catch::Contains("bytes after the end record"));
+}
+
+TEST_CASE("a writer killed at any moment leaves a log read up to its last whole record", "[unit]") {
+  // The child writes records as fast as it can and, after each, tells the parent how many are
+  // written; killed at random moments (some before its header, some beyond the first reserved
+  // chunk), its log reads without an error and holds at least every record it had reported.
+  test::TempDir dir;
+  const std::string path = dir.file("k.mlog");
+  hal::Rng rng(11);
+  int cut = 0, partial = 0, beyond_chunk = 0;
+  for (int kill = 0; kill < 60; ++kill) {
+    int pipe_fd[2];
+    REQUIRE(::pipe(pipe_fd) == 0);
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+      ::close(pipe_fd[0]);
+      LogWriter w(path, 4096);
+      w.write(header_record());
+      std::vector<std::uint8_t> b;
+      b.reserve(4096);
+      for (std::uint32_t i = 0; i < 400000; ++i) {
+        tick_record(b, static_cast<int>(i));
+        w.write(b);
+        const std::uint32_t done = i + 1;
+        if (done % 64 == 0 && ::write(pipe_fd[1], &done, sizeof done) != sizeof done) ::_exit(3);
+      }
+      ::_exit(0);
+    }
+    ::close(pipe_fd[1]);
+    const long delay_us = static_cast<long>(rng.next() % 60000);
+    timespec ts{0, delay_us * 1000};
+    ::nanosleep(&ts, nullptr);
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    std::uint32_t reported = 0, v = 0;
+    while (::read(pipe_fd[0], &v, sizeof v) == sizeof v) reported = v;
+    ::close(pipe_fd[0]);
+    const std::string bytes = file_text(path);
+    if (bytes.size() < kPreambleBytes) continue;  // killed before its preamble
+    INFO("kill " << kill << " after " << delay_us << " us, " << reported << " records reported, " << bytes.size()
+                 << " bytes");
+    try {
+      LogReader r(bytes, "k.mlog");
+      const int n = read_all(r);
+      CHECK(n >= static_cast<int>(reported));
+      CHECK((r.tail() == LogTail::kCut || r.tail() == LogTail::kPartial));
+      cut += r.tail() == LogTail::kCut;
+      partial += r.tail() == LogTail::kPartial;
+      beyond_chunk += bytes.size() > LogWriter::kChunk;
+    } catch (const LogError& e) {
+      // Only a log killed before its header was whole may be refused, and then as cut short.
+      CHECK(reported == 0);
+      CHECK_THAT(e.what(), Catch::Contains("header"));
+    }
+  }
+  CHECK(cut + partial > 30);
+  CHECK(beyond_chunk > 0);
+}
+
+TEST_CASE("a closed log is cut to its records, across several reserved chunks", "[unit]") {
+  test::TempDir dir;
+  const int ticks = static_cast<int>(3 * LogWriter::kChunk / 366);
+  const std::string log = write_log(dir, ticks);
+  LogReader r(log, "t.mlog");
+  CHECK(read_all(r) == ticks);
+  CHECK(r.tail() == LogTail::kEnd);
+  CHECK(log.size() > 2 * LogWriter::kChunk);
+  // A zero length inside a closed log is damage, not a stopped writer.
+  std::string zeroed = log;
+  std::fill(zeroed.begin() + static_cast<std::ptrdiff_t>(kPreambleBytes), zeroed.begin() + static_cast<std::ptrdiff_t>(kPreambleBytes + 4), '\0');
+  CHECK_THAT(error_of(zeroed), Catch::Contains("length 0"));
 }
 
 }  // namespace
