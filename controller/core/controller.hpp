@@ -156,6 +156,10 @@ class Controller {
   void nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   void nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   bool nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const;
+  // The arrival candidates consistent with a start candidate moved by the travel since.
+  int nav_resolve_hypothesis(const recognition::RecognitionResult& r,
+                             std::array<recognition::Candidate, recognition::kMaxCandidates>& consistent) const;
+  void nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best);
   void nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in_room, hal::CommandFrame& out, bool global,
                  bool resolved);
   void nav_plan();

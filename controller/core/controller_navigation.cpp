@@ -139,9 +139,10 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
                           r.ambiguity == recognition::Ambiguity::kLookAlike && r.candidate_count > 0;
   if (look_alike || nav_.attempts >= opt_.executive.short_moves) {
     if (r.status != RecognitionStatus::kAmbiguous || r.candidate_count == 0) return nav_finish(NavOutcome::kNotRecognized);
-    // Context: drive the first link from the best candidate and recognize its arrival globally.
+    // Context: drive the first link from the best candidate and recognize its arrival globally;
+    // every candidate is kept, each predicting where the arrival will be.
     const recognition::Candidate& best = r.candidates[0];
-    nav_.hypothesis = true;
+    nav_hypothesis_from(r.candidates.data(), r.candidate_count, 0);
     nav_adopt(best.place, best.room, best.pose_in_room, out, true, false);
     return nav_plan();
   }
@@ -174,10 +175,76 @@ bool Controller::nav_resolve(const recognition::RecognitionResult& r, recognitio
   return consistent == 1;
 }
 
+int Controller::nav_resolve_hypothesis(const recognition::RecognitionResult& r,
+                                       std::array<recognition::Candidate, recognition::kMaxCandidates>& consistent) const {
+  // The arrival sweep's pose as the hypothesis has it (odometry is in the active room's frame),
+  // in the hypothesis' room; under start candidate e the robot is at e * hypothesis^-1 * that.
+  if (nav_.candidate_count == 0) return 0;
+  const auto to_hypothesis = map_.transform_between(snap_.active_room, nav_.hypothesis_room);
+  if (!to_hypothesis) return 0;
+  const hal::Pose2 believed = *to_hypothesis * sweep_frame_;
+  const double reach_m = 3.0 * opt_.executive.prior_sigma_m;
+  constexpr double kReachRad = 0.3;
+  int n = 0;
+  for (int j = 0; j < r.candidate_count; ++j) {
+    const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
+    for (int i = 0; i < nav_.candidate_count; ++i) {
+      const recognition::Candidate& e = nav_.candidates[static_cast<std::size_t>(i)];
+      const auto c_in_e = map_.transform_between(c.room, e.room);
+      if (!c_in_e) continue;
+      const hal::Pose2 predicted = e.pose_in_room * nav_.hypothesis_pose.inverse() * believed;
+      const hal::Pose2 seen = *c_in_e * c.pose_in_room;
+      if ((predicted.translation() - seen.translation()).norm() < reach_m &&
+          std::abs(hal::wrap_angle(predicted.theta - seen.theta)) < kReachRad) {
+        consistent[static_cast<std::size_t>(n++)] = c;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+void Controller::nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best) {
+  nav_.hypothesis = true;
+  nav_.hypothesis_room = candidates[best].room;
+  nav_.hypothesis_pose = candidates[best].pose_in_room;
+  nav_.candidate_count = count;
+  for (int i = 0; i < count; ++i) nav_.candidates[static_cast<std::size_t>(i)] = candidates[i];
+}
+
 void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
   if (nav_.hypothesis) {
     // The start was a hypothesis: a recognized arrival settles it; the link learns nothing.
     nav_.hypothesis = false;
+    std::array<recognition::Candidate, recognition::kMaxCandidates> consistent{};
+    const int n = !recognized(r) && r.status == RecognitionStatus::kAmbiguous ? nav_resolve_hypothesis(r, consistent) : 0;
+    if (n == 1) {
+      // One arrival candidate agrees with where one start candidate and the travel since put
+      // the robot: both are settled.
+      const recognition::Candidate found = consistent[0];
+      nav_.candidate_count = 0;
+      if (found.place != nav_.target) nav_link_failed(LinkFailure::kWrongPlace, false);
+      nav_adopt(found.place, found.room, found.pose_in_room, out, true, true);
+      if (found.place == nav_.target) ++nav_.links_done;
+      return nav_plan();
+    }
+    if (n > 1) {
+      // Several agree (look-alike rooms on look-alike corridors): the hypotheses go on as these
+      // candidates, the one the hypothesis predicted (the target) first when it is among them,
+      // to be told apart at the next arrival. Never settled at the goal by a guess.
+      int best = 0;
+      for (int i = 0; i < n; ++i)
+        if (consistent[static_cast<std::size_t>(i)].place == nav_.target) best = i;
+      const recognition::Candidate b = consistent[static_cast<std::size_t>(best)];
+      if (b.place == nav_.goal) {
+        nav_.candidate_count = 0;
+        return nav_finish(NavOutcome::kNotRecognized);
+      }
+      nav_hypothesis_from(consistent.data(), n, best);
+      nav_adopt(b.place, b.room, b.pose_in_room, out, true, false);
+      return nav_plan();
+    }
+    nav_.candidate_count = 0;
     if (recognized(r) && r.place != nav_.target) {
       nav_link_failed(LinkFailure::kWrongPlace, false);
       nav_adopt(r.place, r.room, r.pose_in_room, out, true, true);
@@ -288,6 +355,7 @@ void Controller::nav_short_move(NavPhase after) {
 void Controller::nav_lost(LostReason why) {
   emit(nav_.command_id, Severity::kWarning, LostDetected{why});
   nav_.hypothesis = false;
+  nav_.candidate_count = 0;
   nav_.current = PlaceId{};
   nav_.attempts = 0;
   nav_phase(NavPhase::kRelocalizing);
@@ -365,6 +433,7 @@ void Controller::nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& 
       }
       nav_link_failed(why, !nav_.hypothesis);
       nav_.hypothesis = false;  // where the robot is will be recognized on the way back
+      nav_.candidate_count = 0;
       {
         // Back to the nearer place of the link, by odometry, to recognize there.
         const map::Link& l = map_.link(nav_.link);

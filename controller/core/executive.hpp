@@ -87,6 +87,11 @@ struct NavState {
   // link is driven from the best candidate and its arrival recognized globally; only a
   // recognized arrival settles where the robot started, and nothing is learned before.
   bool hypothesis = false;
+  // The hypothesis (the best candidate, its room and pose at the start sweep): with the start's
+  // candidates kept, each candidate predicts where the robot is at the arrival, so that an
+  // ambiguous arrival with exactly one candidate consistent with one of them settles both.
+  RoomId hypothesis_room;
+  hal::Pose2 hypothesis_pose;
 };
 
 }  // namespace magellan::controller::core

@@ -115,6 +115,15 @@ std::uint64_t Controller::state_hash() const {
   h.add(nav_.candidate_count);
   h.add(nav_.rejections_in_row);
   h.add(nav_.hypothesis);
+  h.add(nav_.hypothesis_room.value);
+  h.add(nav_.hypothesis_pose);
+  for (int i = 0; i < nav_.candidate_count; ++i) {
+    const recognition::Candidate& c = nav_.candidates[static_cast<std::size_t>(i)];
+    h.add(c.place.value);
+    h.add(c.room.value);
+    h.add(c.pose_in_room);
+  }
+  h.add(nav_.candidates_at);
   h.add(recognition_finished_);
   h.add(network_.state_hash());
   h.add(driver_.state_hash());

@@ -100,6 +100,30 @@ TEST_CASE("a kidnapped robot notices and touches nothing", "[integration]") {
   CHECK(t.collisions == 0);
 }
 
+// A start among look-alikes is a hypothesis; its first arrival, ambiguous in the lab whose
+// furniture was moved, is settled by the one arrival candidate that one start candidate and
+// the travel since predict (before, the robot declared itself lost there and gave the task up).
+TEST_CASE("an ambiguous arrival after a hypothesis start is settled by the start's candidates", "[integration]") {
+  ExperimentOptions o;
+  o.world = "stanford";
+  o.layout = "rearranged";
+  o.task_limit = 6;  // the sixth starts at a hallway look-alike and goes into the lab
+  o.seed = 3;
+  int hypotheses = 0, settled = 0;
+  bool after_hypothesis = false;
+  const ExperimentResult r = host::sim::run_experiment(o, [&](int task, const Event& e, const std::string&) {
+    const auto* l = e.get<controller::core::Localized>();
+    if (task != 5 || !l) return;  // tasks count from 0
+    if (l->hypothesis) ++hypotheses, after_hypothesis = true;
+    else if (after_hypothesis && l->resolved) ++settled, after_hypothesis = false;
+  });
+  REQUIRE(r.tasks.size() == 6);
+  CHECK(hypotheses == 1);
+  CHECK(settled == 1);
+  CHECK(r.tasks.back().succeeded);
+  CHECK(r.tasks.back().failures == 0);
+}
+
 TEST_CASE("the same experiment from one seed gives the same figures", "[integration]") {
   ExperimentOptions o;
   o.world = "ncarai";
