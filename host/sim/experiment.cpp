@@ -187,15 +187,34 @@ void find_blocked(Run& r) {
   }
 }
 
+// The gap a robot set down at q leaves to the nearest person walking (negative: on them).
+double gap_to_people(const Run& r, hal::Vec2 q) {
+  const double radius = r.sim.config().base.radius_m;
+  double gap = 1e9;
+  for (const hal::sim::PersonState& s : r.sim.people()) gap = std::min(gap, (s.position - q).norm() - radius - s.radius_m);
+  return gap;
+}
+
 hal::Pose2 start_pose(Run& r, const hal::sim::Place& p, hal::Rng& rng) {
-  // Near the place's centre (within 0.15 m), heading unknown.
+  // Near the place's centre (within 0.15 m), heading unknown, clear of furniture -- and of
+  // people: whoever sets the robot down does not put it on somebody's feet (the contact would
+  // be counted against a robot that has not moved). With someone standing there, a little
+  // farther out (within 0.6 m, as far as recognition trials start), else where the gap is
+  // widest.
+  constexpr double kPeopleGap_m = 0.1;
   const std::vector<hal::Segment> solids = hal::sim::solid_segments(r.sim.world(), r.sim.world().furniture);
-  for (int attempt = 0; attempt < 20; ++attempt) {
-    const double a = rng.uniform(-hal::kPi, hal::kPi), d = rng.uniform(0.0, 0.15);
+  hal::Vec2 widest = p.pose.translation();
+  double widest_gap = -1e9;
+  for (int attempt = 0; attempt < 40; ++attempt) {
+    const double reach = attempt < 20 ? 0.15 : 0.6;
+    const double a = rng.uniform(-hal::kPi, hal::kPi), d = rng.uniform(0.0, reach);
     const hal::Vec2 q{p.pose.x + d * std::cos(a), p.pose.y + d * std::sin(a)};
-    if (hal::sim::clearance(solids, q) >= 0.3) return {q.x, q.y, rng.uniform(-hal::kPi, hal::kPi)};
+    if (hal::sim::clearance(solids, q) < 0.3) continue;
+    const double gap = gap_to_people(r, q);
+    if (gap >= kPeopleGap_m) return {q.x, q.y, rng.uniform(-hal::kPi, hal::kPi)};
+    if (gap > widest_gap) widest_gap = gap, widest = q;
   }
-  return {p.pose.x, p.pose.y, rng.uniform(-hal::kPi, hal::kPi)};
+  return {widest.x, widest.y, rng.uniform(-hal::kPi, hal::kPi)};
 }
 
 void kidnap(Run& r, hal::Rng& rng) {
