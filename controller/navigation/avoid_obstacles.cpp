@@ -33,11 +33,14 @@ void AvoidObstacles::vote(const DriveContext& ctx, const CandidateSet& cs, Votes
     if (c.kind == CandidateKind::kArc || c.kind == CandidateKind::kBack) {
       const double horizon = c.kind == CandidateKind::kBack ? 0.4 : opt_.horizon_m;
       free = horizon;
-      for (double s = opt_.step_m; s <= horizon + 1e-9; s += opt_.step_m) {
+      // The first step is checked at a fifth and at half of its length too: next to something,
+      // the body's closest approach to a point beside it comes within the first centimetres.
+      for (double s = 0.2 * opt_.step_m; s <= horizon + 1e-9;
+           s = s < 0.45 * opt_.step_m ? s + 0.3 * opt_.step_m : s < 0.95 * opt_.step_m ? opt_.step_m : s + opt_.step_m) {
         const double g = mem.nearest(along(ctx.pose, c, s, vmax).translation()) - ctx.radius_m;
         // A path starting next to something may move away from it: only getting closer counts.
         if (g < opt_.safety_m && g < here + 1e-3) {
-          free = s - opt_.step_m;
+          free = std::max(0.0, s - opt_.step_m);
           break;
         }
         gap = std::min(gap, g);

@@ -100,6 +100,35 @@ TEST_CASE("avoid-obstacles vetoes paths into a wall it cannot stop before, never
   CHECK(v[static_cast<std::size_t>(fast)] >= v[static_cast<std::size_t>(open.index_of(CandidateKind::kArc, 0.4, 2.5))]);
 }
 
+TEST_CASE("avoid-obstacles vetoes driving on along someone standing against the flank", "[unit]") {
+  // A person (a disc of IR points, 0.25 m) who stopped against the robot's right side, a
+  // little ahead of its centre: driving straight on slides the body into them within the
+  // first centimetres, although 0.1 m on the nearest point is no nearer than now.
+  Scene s;
+  const double person_r = 0.25, bearing = -hal::deg_to_rad(86.6);
+  const double centre = s.ctx.radius_m + person_r - 0.009;
+  const hal::Vec2 c{centre * std::cos(bearing), centre * std::sin(bearing)};
+  for (int k = 0; k < 72; ++k) {
+    const double a = k * hal::kPi / 36.0;
+    s.mem.add_point({{c.x + person_r * std::cos(a), c.y + person_r * std::sin(a)}, 0, PointSource::kIr});
+  }
+  AvoidObstacles avoid{AvoidOptions{}};
+  Votes v{};
+  Vetoes no{};
+  Clearances cl;
+  avoid.vote(s.ctx, s.cs, &v, &no, &cl);
+  int straight = 0;
+  for (int i = 0; i < s.cs.size(); ++i)
+    if (s.cs[i].kind == CandidateKind::kArc && s.cs[i].curvature_per_m == 0.0) {
+      INFO("straight on at " << s.cs[i].speed_mps << " m/s");
+      CHECK(no[static_cast<std::size_t>(i)]);
+      ++straight;
+    }
+  CHECK(straight == kSpeeds);
+  for (int i = 0; i < s.cs.size(); ++i)
+    if (s.cs[i].kind == CandidateKind::kSpin) CHECK_FALSE(no[static_cast<std::size_t>(i)]);
+}
+
 TEST_CASE("doorway centring aims at the middle of a narrow gap", "[unit]") {
   Scene s;
   // A 1 m doorway 0.5 m ahead, the robot 0.15 m left of its middle.
