@@ -26,11 +26,13 @@ class WordHash {
   // The bytes [data, data + n) as words of 8, the last one zero-padded.
   void add_words(const void* data, std::size_t n) {
     const auto* p = static_cast<const unsigned char*>(data);
-    for (; n >= 8 && (n_ & 3u) != 0; p += 8, n -= 8) {
+    const auto one = [&] {
       std::uint64_t w;
       std::memcpy(&w, p, 8);
       add(w);
-    }
+      p += 8, n -= 8;
+    };
+    while (n >= 8 && (n_ & 3u) != 0) one();
     // Whole rounds of the four lanes with the lanes in registers: the same steps as add().
     if (n >= 32) {
       std::uint64_t l0 = lanes_[0], l1 = lanes_[1], l2 = lanes_[2], l3 = lanes_[3];
@@ -44,11 +46,7 @@ class WordHash {
       }
       lanes_[0] = l0, lanes_[1] = l1, lanes_[2] = l2, lanes_[3] = l3;
     }
-    for (; n >= 8; p += 8, n -= 8) {
-      std::uint64_t w;
-      std::memcpy(&w, p, 8);
-      add(w);
-    }
+    while (n >= 8) one();
     if (n > 0) {
       std::uint64_t w = 0;
       std::memcpy(&w, p, n);

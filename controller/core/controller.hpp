@@ -155,10 +155,16 @@ class Controller {
   void nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   void nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   void nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
+  using Candidates = std::array<recognition::Candidate, recognition::kMaxCandidates>;
+  // The candidates of r consistent with one of the kept ones (NavState::candidates) moved by
+  // `motion`, the robot's travel since in its own frame: within reach_m and 0.3 rad of where it
+  // predicts the robot, compared in the kept one's room (other rooms through the rooms'
+  // transforms when across_rooms, else not at all). Their count.
+  int nav_consistent(const recognition::RecognitionResult& r, const hal::Pose2& motion, double reach_m,
+                     bool across_rooms, Candidates& out) const;
   bool nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const;
   // The arrival candidates consistent with a start candidate moved by the travel since.
-  int nav_resolve_hypothesis(const recognition::RecognitionResult& r,
-                             std::array<recognition::Candidate, recognition::kMaxCandidates>& consistent) const;
+  int nav_resolve_hypothesis(const recognition::RecognitionResult& r, Candidates& consistent) const;
   void nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best);
   void nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in_room, hal::CommandFrame& out, bool global,
                  bool resolved);

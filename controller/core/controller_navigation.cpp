@@ -153,55 +153,52 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
   nav_short_move(NavPhase::kRecognizingStart);
 }
 
-bool Controller::nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const {
-  // Each earlier candidate predicts where the robot is now (its pose then, moved by odometry
-  // since); exactly one new candidate consistent with some prediction settles it.
-  if (nav_.candidate_count == 0) return false;
-  const hal::Pose2 moved = nav_.candidates_at.inverse() * sweep_frame_;
-  int consistent = 0;
-  for (int j = 0; j < r.candidate_count; ++j) {
-    const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
-    for (int i = 0; i < nav_.candidate_count; ++i) {
-      const recognition::Candidate& e = nav_.candidates[static_cast<std::size_t>(i)];
-      if (e.room != c.room) continue;
-      const hal::Pose2 predicted = e.pose_in_room * moved;
-      if ((predicted.translation() - c.pose_in_room.translation()).norm() < 0.4 &&
-          std::abs(hal::wrap_angle(predicted.theta - c.pose_in_room.theta)) < 0.3) {
-        if (consistent++ == 0 || found->place == c.place) *found = c;
-        break;
-      }
-    }
-  }
-  return consistent == 1;
-}
-
-int Controller::nav_resolve_hypothesis(const recognition::RecognitionResult& r,
-                                       std::array<recognition::Candidate, recognition::kMaxCandidates>& consistent) const {
-  // The arrival sweep's pose as the hypothesis has it (odometry is in the active room's frame),
-  // in the hypothesis' room; under start candidate e the robot is at e * hypothesis^-1 * that.
-  if (nav_.candidate_count == 0) return 0;
-  const auto to_hypothesis = map_.transform_between(snap_.active_room, nav_.hypothesis_room);
-  if (!to_hypothesis) return 0;
-  const hal::Pose2 believed = *to_hypothesis * sweep_frame_;
-  const double reach_m = 3.0 * opt_.executive.prior_sigma_m;
+int Controller::nav_consistent(const recognition::RecognitionResult& r, const hal::Pose2& motion, double reach_m,
+                               bool across_rooms, Candidates& out) const {
+  // Each kept candidate, moved by the robot's travel since, predicts where the robot is now.
   constexpr double kReachRad = 0.3;
   int n = 0;
   for (int j = 0; j < r.candidate_count; ++j) {
     const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
     for (int i = 0; i < nav_.candidate_count; ++i) {
       const recognition::Candidate& e = nav_.candidates[static_cast<std::size_t>(i)];
-      const auto c_in_e = map_.transform_between(c.room, e.room);
-      if (!c_in_e) continue;
-      const hal::Pose2 predicted = e.pose_in_room * nav_.hypothesis_pose.inverse() * believed;
-      const hal::Pose2 seen = *c_in_e * c.pose_in_room;
+      hal::Pose2 seen = c.pose_in_room;
+      if (across_rooms) {
+        const auto c_in_e = map_.transform_between(c.room, e.room);
+        if (!c_in_e) continue;
+        seen = *c_in_e * c.pose_in_room;
+      } else if (e.room != c.room) {
+        continue;
+      }
+      const hal::Pose2 predicted = e.pose_in_room * motion;
       if ((predicted.translation() - seen.translation()).norm() < reach_m &&
           std::abs(hal::wrap_angle(predicted.theta - seen.theta)) < kReachRad) {
-        consistent[static_cast<std::size_t>(n++)] = c;
+        out[static_cast<std::size_t>(n++)] = c;
         break;
       }
     }
   }
   return n;
+}
+
+bool Controller::nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const {
+  // The candidates of the sweep before the short move, moved by odometry since (same room
+  // only): exactly one new candidate consistent with some prediction settles it.
+  if (nav_.candidate_count == 0) return false;
+  Candidates consistent{};
+  if (nav_consistent(r, nav_.candidates_at.inverse() * sweep_frame_, 0.4, false, consistent) != 1) return false;
+  *found = consistent[0];
+  return true;
+}
+
+int Controller::nav_resolve_hypothesis(const recognition::RecognitionResult& r, Candidates& consistent) const {
+  // The arrival sweep's pose as the hypothesis has it (odometry is in the active room's frame),
+  // in the hypothesis' room; the travel since the start sweep is hypothesis^-1 * that.
+  if (nav_.candidate_count == 0) return 0;
+  const auto to_hypothesis = map_.transform_between(snap_.active_room, nav_.hypothesis_room);
+  if (!to_hypothesis) return 0;
+  const hal::Pose2 motion = nav_.hypothesis_pose.inverse() * (*to_hypothesis * sweep_frame_);
+  return nav_consistent(r, motion, 3.0 * opt_.executive.prior_sigma_m, true, consistent);
 }
 
 void Controller::nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best) {
@@ -216,7 +213,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
   if (nav_.hypothesis) {
     // The start was a hypothesis: a recognized arrival settles it; the link learns nothing.
     nav_.hypothesis = false;
-    std::array<recognition::Candidate, recognition::kMaxCandidates> consistent{};
+    Candidates consistent{};
     const int n = !recognized(r) && r.status == RecognitionStatus::kAmbiguous ? nav_resolve_hypothesis(r, consistent) : 0;
     if (n == 1) {
       // One arrival candidate agrees with where one start candidate and the travel since put

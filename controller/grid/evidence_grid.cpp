@@ -37,8 +37,8 @@ EvidenceGrid::EvidenceGrid(const EvidenceGridOptions& options) : options_(option
   cells_.assign(static_cast<std::size_t>(options_.width) * options_.height,
                 static_cast<std::int16_t>(options_.prior_log_odds));
   tiles_x_ = (options_.width + kTile - 1) >> kTileShift;
-  tiles_y_ = (options_.height + kTile - 1) >> kTileShift;
-  const std::size_t tiles = static_cast<std::size_t>(tiles_x_) * tiles_y_;
+  const int tiles_y = (options_.height + kTile - 1) >> kTileShift;
+  const std::size_t tiles = static_cast<std::size_t>(tiles_x_) * tiles_y;
   tile_hash_.assign(tiles, 0);
   dirty_.assign((tiles + 63) / 64, 0);
   mark_all();

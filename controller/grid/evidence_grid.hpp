@@ -137,8 +137,7 @@ class EvidenceGrid {
 
   EvidenceGridOptions options_;
   std::vector<std::int16_t> cells_;
-  int tiles_x_ = 0;
-  int tiles_y_ = 0;
+  int tiles_x_ = 0;  // tiles along x (the edge ones may be narrower)
   mutable std::vector<std::uint64_t> tile_hash_;  // a hash per tile, row-major
   mutable std::vector<std::uint64_t> dirty_;      // a bit per tile changed since its hash
   mutable std::uint64_t hash_ = 0;

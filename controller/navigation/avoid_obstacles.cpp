@@ -33,18 +33,21 @@ void AvoidObstacles::vote(const DriveContext& ctx, const CandidateSet& cs, Votes
     if (c.kind == CandidateKind::kArc || c.kind == CandidateKind::kBack) {
       const double horizon = c.kind == CandidateKind::kBack ? 0.4 : opt_.horizon_m;
       free = horizon;
-      // The first step is checked at a fifth and at half of its length too: next to something,
-      // the body's closest approach to a point beside it comes within the first centimetres.
-      for (double s = 0.2 * opt_.step_m; s <= horizon + 1e-9;
-           s = s < 0.45 * opt_.step_m ? s + 0.3 * opt_.step_m : s < 0.95 * opt_.step_m ? opt_.step_m : s + opt_.step_m) {
+      // True where the path stops; the gap is kept otherwise. A path starting next to
+      // something may move away from it: only getting closer counts.
+      const auto stops_at = [&](double s) {
         const double g = mem.nearest(along(ctx.pose, c, s, vmax).translation()) - ctx.radius_m;
-        // A path starting next to something may move away from it: only getting closer counts.
         if (g < opt_.safety_m && g < here + 1e-3) {
           free = std::max(0.0, s - opt_.step_m);
-          break;
+          return true;
         }
         gap = std::min(gap, g);
-      }
+        return false;
+      };
+      // Every step, and within the first at a fifth and at half of it: next to something, the
+      // body's closest approach to a point beside it comes in the first centimetres.
+      bool stopped = stops_at(0.2 * opt_.step_m) || stops_at(0.5 * opt_.step_m);
+      for (double s = opt_.step_m; !stopped && s <= horizon + 1e-9; s += opt_.step_m) stopped = stops_at(s);
     }
     const std::size_t k = static_cast<std::size_t>(i);
     cl->free_m[k] = free;

@@ -1,5 +1,6 @@
 #include "controller/recognition/similarity_job.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 #include "hal/rng.hpp"
@@ -118,14 +119,12 @@ std::uint64_t SimilarityJob::state_hash() const {
   // this every tick, and the matrix is max_places squared).
   const std::uint8_t* flags = stale_.data();
   const std::size_t n = stale_.size();
-  for (std::size_t i = 0; i < n;) {
+  for (std::size_t i = 0; i < n; i += 8) {
     std::uint64_t word = 0;
-    if (i + 8 <= n && (std::memcpy(&word, flags + i, 8), word == 0)) {
-      i += 8;
-      continue;
-    }
-    if (flags[i]) h.add(i);
-    ++i;
+    std::memcpy(&word, flags + i, std::min<std::size_t>(8, n - i));
+    if (word == 0) continue;
+    for (std::size_t k = i; k < std::min(i + 8, n); ++k)
+      if (flags[k]) h.add(k);
   }
   return h.value();
 }

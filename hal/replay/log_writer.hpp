@@ -8,9 +8,11 @@
 // record is zeros: a writer killed at any moment leaves a file the reader recognises as
 // stopped -- every record before the current one whole, then zeros, or the current record's
 // bytes behind a zero length, then zeros -- and close() cuts the file to what was written.
-// Anything else (a pipe, a terminal) gets one `write` a record. Memory is reserved when the
+// Anything else (a pipe, a terminal) gets one `writev` a record. Memory is reserved when the
 // writer is made; writing allocates nothing on the heap.
 #pragma once
+
+#include <sys/uio.h>
 
 #include <cstdint>
 #include <span>
@@ -44,7 +46,9 @@ class LogWriter {
 
  private:
   void reserve(std::size_t bytes);
-  void put(std::size_t offset, const void* p, std::size_t n);
+  void write_all(iovec* parts, int count);
+  // Unmaps, cuts the file to what was written and closes it: the first error's errno, or 0.
+  int release() noexcept;
   [[noreturn]] void fail(const std::string& what, int err) const;
   std::string path_;
   int fd_ = -1;

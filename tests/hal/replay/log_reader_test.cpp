@@ -3,12 +3,9 @@
 // flipped bit, a length beyond the limit (docs/replay.md).
 #include <catch2/catch.hpp>
 
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <ctime>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -20,6 +17,7 @@
 #include "hal/replay/log_reader.hpp"
 #include "hal/replay/log_writer.hpp"
 #include "hal/rng.hpp"
+#include "tests/support/kill_cycle.hpp"
 #include "tests/support/temp_dir.hpp"
 
 namespace magellan::hal::replay {
@@ -220,34 +218,28 @@ TEST_CASE("a writer killed at any moment leaves a log read up to its last whole 
   hal::Rng rng(11);
   int cut = 0, partial = 0, beyond_chunk = 0;
   for (int kill = 0; kill < 60; ++kill) {
-    int pipe_fd[2];
-    REQUIRE(::pipe(pipe_fd) == 0);
-    const pid_t pid = ::fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-      ::close(pipe_fd[0]);
-      LogWriter w(path, 4096);
-      w.write(header_record());
-      std::vector<std::uint8_t> b;
-      b.reserve(4096);
-      for (std::uint32_t i = 0; i < 400000; ++i) {
-        tick_record(b, static_cast<int>(i));
-        w.write(b);
-        const std::uint32_t done = i + 1;
-        if (done % 64 == 0 && ::write(pipe_fd[1], &done, sizeof done) != sizeof done) ::_exit(3);
-      }
-      ::_exit(0);
-    }
-    ::close(pipe_fd[1]);
     const long delay_us = static_cast<long>(rng.next() % 60000);
-    timespec ts{0, delay_us * 1000};
-    ::nanosleep(&ts, nullptr);
-    ::kill(pid, SIGKILL);
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    std::uint32_t reported = 0, v = 0;
-    while (::read(pipe_fd[0], &v, sizeof v) == sizeof v) reported = v;
-    ::close(pipe_fd[0]);
+    const test::KillCycle k = test::kill_cycle(
+        [&](int fd) {
+          LogWriter w(path, 4096);
+          w.write(header_record());
+          std::vector<std::uint8_t> b;
+          b.reserve(4096);
+          for (int i = 1; i <= 400000; ++i) {
+            tick_record(b, i - 1);
+            w.write(b);
+            if (i % 64 == 0) test::report_line(fd, std::to_string(i) + "\n");
+          }
+          ::_exit(0);
+        },
+        0, delay_us);
+    // The last whole line reported: the records written by then.
+    std::uint32_t reported = 0;
+    const std::size_t end = k.reported.rfind('\n');
+    if (end != std::string::npos) {
+      const std::size_t start = k.reported.rfind('\n', end - 1);
+      reported = static_cast<std::uint32_t>(std::stoul(k.reported.substr(start == std::string::npos ? 0 : start + 1)));
+    }
     const std::string bytes = file_text(path);
     if (bytes.size() < kPreambleBytes) continue;  // killed before its preamble
     INFO("kill " << kill << " after " << delay_us << " us, " << reported << " records reported, " << bytes.size()
