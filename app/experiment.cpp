@@ -41,6 +41,12 @@ double median_of(const ExperimentResult& r, double TaskRecord::*field) {
   return host::summarize(v).median;
 }
 
+int false_arrivals(const ExperimentResult& r) {
+  int n = 0;
+  for (const TaskRecord& k : r.tasks) n += k.outcome == "false arrival" ? 1 : 0;
+  return n;
+}
+
 std::string yes(bool b) { return b ? "yes" : "no"; }
 std::string num(double v, int d) { return v < 0 ? "-" : fixed(v, d); }
 
@@ -79,6 +85,7 @@ void print_summary(const ExperimentArgs& a, const ExperimentResult& r) {
   t.row({"distance from the goal place's centre, median in", fixed(median_of(r, &TaskRecord::arrival_offset_in), 1), "-"});
   t.row({"path / shortest collision-free route, median", fixed(median_of(r, &TaskRecord::path_ratio), 2), "-"});
   t.row({"contacts with walls, furniture or people", std::to_string(r.collisions()), "none reported"});
+  t.row({"false arrivals (said arrived, truly away from the goal)", std::to_string(false_arrivals(r)), "-"});
   if (!r.blocked_links.empty())
     t.row({"failed attempts on the blocked link before re-routing", std::to_string(r.attempts_before_reroute), "-"});
   if (kidnapped > 0) {
@@ -112,7 +119,7 @@ void write_json(const ExperimentArgs& a, const ExperimentResult& r) {
                                   {"before", c.before}, {"after", c.after}});
   toml::table j{{"world", r.world}, {"seed", static_cast<std::int64_t>(a.o.seed)},
                 {"tasks", static_cast<std::int64_t>(r.tasks.size())}, {"succeeded", r.succeeded()},
-                {"collisions", r.collisions()},
+                {"collisions", r.collisions()}, {"false_arrivals", false_arrivals(r)},
                 {"recognition_err_in_median", median_of(r, &TaskRecord::start_err_in)},
                 {"arrival_err_in_median", median_of(r, &TaskRecord::arrival_err_in)},
                 {"path_ratio_median", median_of(r, &TaskRecord::path_ratio)}, {"per_task", per_task},

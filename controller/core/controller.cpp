@@ -24,6 +24,7 @@ Controller::Controller(const hal::RobotConfig& robot, const ControllerOptions& o
       outbox_(static_cast<std::size_t>(options.outbox_capacity)),
       motion_(options.motion, robot.base),
       sweep_(options.sweep, robot.base),
+      still_(options.sweep.still, robot),
       fuser_(options.fusion, robot),
       sonar_gate_(options.sonar_gate, options.sweep.sonar_sets * hal::kSonarCount),
       stretch_(options.stretch_capacity),

@@ -63,6 +63,8 @@ struct Snapshot {
   int sweep_ticks = 0;               // ticks the last (or current) sweep took
   int sweep_sonar_readings = 0;      // sonar readings the last sweep held for the laser gate
   int sweep_sonar_dropped = 0;       // ... of which the laser contradicted
+  double sweep_still_agreement = 1.0;  // lowest share of beams agreeing with the first set's
+                                       // at the bearings the turret came back to (StillCheck)
   std::int64_t job_work = 0;         // work units the current/last job has spent
   int job_ticks = 0;                 // ticks the current/last job has taken
   recognition::RecognitionResult last_recognition;
@@ -222,6 +224,7 @@ class Controller {
   motion::Odometry odometry_;
   motion::GoToPose motion_;
   motion::Sweep sweep_;
+  motion::StillCheck still_;    // whether the base stays put through a sweep
   grid::SensorFuser fuser_;
   grid::SonarGate sonar_gate_;  // a sweep's sonar readings, held until its laser sets are in
   grid::StretchFuser stretch_;  // a stretch's scans, held until its centre is in

@@ -23,6 +23,7 @@ void Controller::start_sweep(SweepPurpose purpose, RoomId target, const Command&
   snap_.sweep_ticks = 0;
   snap_.sweep_sonar_readings = 0;
   snap_.sweep_sonar_dropped = 0;
+  snap_.sweep_still_agreement = 1.0;
   sweep_laser_rays_ = 0;
 }
 
@@ -47,6 +48,18 @@ void Controller::step_sweep(const hal::SensorFrame& frame, motion::Velocities* v
                                    ? &map_.room(sweep_target_).grid
                                    : &scratch_grid_;
   grid::SonarGate* gate = opt_.sonar_gate.enabled ? &sonar_gate_ : nullptr;
+  if (a == motion::SweepAction::kFuseSonar || a == motion::SweepAction::kFuseLaser || a == motion::SweepAction::kDone) {
+    // Every set, and the turret back at the start: the ranges where the bearings meet the
+    // first set's again tell whether the base is still where the sweep began.
+    const bool first = sweep_.sets_taken() == 1 && a != motion::SweepAction::kDone;
+    if (first) still_.begin(frame, o.turret_rad);
+    const bool moved = !first && still_.compare(frame, o.turret_rad) == motion::StillVerdict::kMoved;
+    snap_.sweep_still_agreement = still_.lowest_agreement();
+    if (moved) {
+      sweep_.cancel();
+      return fail_sweep(SweepFailure::kMoved);
+    }
+  }
   if (a == motion::SweepAction::kFuseSonar || a == motion::SweepAction::kFuseLaser) {
     // Paper 3.1: sonar (with IR) sets and laser sets are taken at their own turret steps.
     hal::SensorFrame f = frame;

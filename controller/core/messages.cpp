@@ -146,6 +146,7 @@ const char* to_string(SweepFailure f) {
     case SweepFailure::kTimedOut: return "timed out";
     case SweepFailure::kTurretStalled: return "turret stalled";
     case SweepFailure::kNoLaser: return "no laser scan";
+    case SweepFailure::kMoved: return "base moved";
   }
   return "?";
 }

@@ -234,6 +234,7 @@ enum class SweepFailure : std::uint8_t {
   kTimedOut,       // not done in SweepOptions::max_ticks
   kTurretStalled,  // the turret, commanded to turn, did not move (SweepOptions::stall_ticks)
   kNoLaser,        // every laser set came without a usable scan (the laser silent or faulty)
+  kMoved,          // the base moved during the sweep (motion::StillCheck): pushed or carried
 };
 const char* to_string(SweepFailure f);
 // The turret did not complete a sweep.

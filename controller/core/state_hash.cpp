@@ -79,6 +79,7 @@ std::uint64_t Controller::state_hash() const {
   h.add(motion_.state_hash());
   h.add(goal_command_id_);
   h.add(sweep_.state_hash());
+  h.add(still_.state_hash());
   h.add(sweep_purpose_);
   h.add(sweep_target_.value);
   h.add(sweep_frame_);

@@ -22,6 +22,7 @@ void check(const SweepOptions& o, const base::OptionCheck& c) {
   c.range("stall_ticks", o.stall_ticks, 1, 1 << 24);
   c.range("stall_rate_radps", o.stall_rate_radps, 1e-4, 10.0);
   c.range("stall_motion_rad", o.stall_motion_rad, 0.0, 0.1);
+  c.nested("still", o.still);
 }
 
 Sweep::Sweep(const SweepOptions& options, const hal::BaseConfig& base)

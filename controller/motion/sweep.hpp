@@ -9,6 +9,7 @@
 #include "controller/base/option_check.hpp"
 #include "controller/motion/goto_pose.hpp"
 #include "controller/motion/odometry.hpp"
+#include "controller/motion/still_check.hpp"
 #include "hal/robot_config.hpp"
 
 namespace magellan::controller::motion {
@@ -29,6 +30,9 @@ struct SweepOptions {
   int stall_ticks = 10;
   double stall_rate_radps = 0.05;
   double stall_motion_rad = 0.0005;
+  // The base must not move during a sweep (a robot pushed or carried away halfway): the ranges
+  // at bearings the turret comes back to are compared with the first set's (StillCheck).
+  StillCheckOptions still;
 };
 
 // Limits of every field (base::OptionCheck).

@@ -114,6 +114,12 @@ template <class V> void fields(const std::string& p, ctl::motion::SweepOptions& 
   v(p + "stall_ticks", o.stall_ticks);
   v(p + "stall_rate_radps", o.stall_rate_radps);
   v(p + "stall_motion_rad", o.stall_motion_rad);
+  v(p + "still.enabled", o.still.enabled);
+  v(p + "still.tolerance_m", o.still.tolerance_m);
+  v(p + "still.tolerance_fraction", o.still.tolerance_fraction);
+  v(p + "still.align_rad", o.still.align_rad);
+  v(p + "still.min_beams", o.still.min_beams);
+  v(p + "still.min_agreement", o.still.min_agreement);
 }
 
 template <class V> void fields(const std::string& p, ctl::localization::RegistrationOptions& o, V& v) {

@@ -326,7 +326,18 @@ void run_task(Run& r, TaskRecord& t, ContactWatch& contacts) {
   t.path_m = r.sim.stats().distance_m - dist0;
   t.sim_s = static_cast<double>(r.sim.now_us() - t0) * 1e-6;
   t.path_ratio = t.shortest_m > 0 ? t.path_m / t.shortest_m : -1.0;
-  t.arrival_offset_in = (r.sim.truth().pose.translation() - to->pose.translation()).norm() * kInchesPerMetre;
+  const double offset_m = (r.sim.truth().pose.translation() - to->pose.translation()).norm();
+  t.arrival_offset_in = offset_m * kInchesPerMetre;
+  // The executive's word is not the figure: an arrival counts when the robot truly stands where
+  // the goal place is recognized, within the search window of its centre (the truth, as for
+  // contacts). A robot that says "arrived" farther off -- confirmed by a wrong recognition, or
+  // carried away during its confirming sweep -- made a false arrival.
+  const core::ControllerOptions& co = r.ctl.options();
+  const double reach_m = co.recognition.search.search.window_cells * co.grid.resolution_m;
+  if (t.succeeded && offset_m > reach_m) {
+    t.succeeded = false;
+    t.outcome = "false arrival";
+  }
 }
 
 std::vector<TaskRecord> task_list(const ExperimentOptions& o, const hal::sim::World& w) {

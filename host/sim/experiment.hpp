@@ -41,7 +41,8 @@ struct TaskRecord {
   int index = 0;
   std::string from, to;
   std::string outcome;               // the executive's NavigationFinished outcome
-  bool succeeded = false;            // arrived and confirmed at the goal place
+  bool succeeded = false;            // arrived, confirmed, and truly within the goal place's
+                                     // recognition window (else outcome "false arrival")
   bool start_recognized = false;     // the first recognition named the start place
   double start_err_in = -1.0, start_err_deg = -1.0;  // its pose against the truth
   double arrival_err_in = -1.0, arrival_err_deg = -1.0;  // final pose estimate against truth

@@ -13,6 +13,7 @@
 #include "hal/io/robot_config_file.hpp"
 #include "hal/sim/fault.hpp"
 #include "hal/sim/simulator.hpp"
+#include "host/sim/teaching.hpp"
 #include "tests/support/alloc_counter.hpp"
 
 using namespace magellan;
@@ -268,6 +269,43 @@ TEST_CASE("a sweep whose laser sets hold no scan fails instead of answering from
   REQUIRE(b.until(EventType::kSweepFailed, 3000));
   CHECK(b.last(EventType::kSweepFailed)->get<cc::SweepFailed>()->reason == cc::SweepFailure::kNoLaser);
   CHECK(b.count(EventType::kRecognized) == 0);
+}
+
+TEST_CASE("a robot carried away during its sweep fails the sweep instead of answering", "[integration]") {
+  // Half a sweep in one room and half in another make a grid of neither; recognition on it
+  // would name the first room's place with a pose the robot is not at.
+  Bench b;
+  b.tick();
+  b.ctl.submit(command::recognize(false, 8));
+  const int sets = ControllerOptions{}.sweep.sonar_sets + ControllerOptions{}.sweep.laser_sets;
+  for (int i = 0; i < 3000 && b.ctl.snapshot().sweep_sets_taken < sets / 2; ++i) b.tick();
+  REQUIRE(b.ctl.snapshot().sweep_sets_taken >= sets / 2);
+  const hal::sim::World& w = b.sim.world();
+  const hal::sim::Room* here = w.room_at(b.sim.truth().pose.translation());
+  const hal::sim::Place* elsewhere = nullptr;
+  for (const hal::sim::Place& p : w.places)
+    if (p.room != here->name) elsewhere = &p;
+  REQUIRE(elsewhere != nullptr);
+  host::sim::put_down(b.sim, elsewhere->pose);
+  // Found by the next set whose bearings line up with the first one's (a quarter turn at most).
+  REQUIRE(b.until(EventType::kSweepFailed, 400));
+  const Event* e = b.last(EventType::kSweepFailed);
+  CHECK(e->command_id == 8);
+  CHECK(e->get<cc::SweepFailed>()->reason == cc::SweepFailure::kMoved);
+  CHECK(b.count(EventType::kRecognized) == 0);
+  CHECK(b.ctl.snapshot().sweep_still_agreement < ControllerOptions{}.sweep.still.min_agreement);
+}
+
+TEST_CASE("sweeps among people walking by are not taken for a moved base", "[integration]") {
+  Bench b(11);
+  b.sim.set_people_enabled(true);
+  b.tick();
+  for (int k = 0; k < 3; ++k) {
+    b.ctl.submit(command::recognize(false, 20 + static_cast<std::uint32_t>(k)));
+    REQUIRE(b.until(EventType::kRecognized, 4000));
+    CHECK(b.ctl.snapshot().sweep_still_agreement >= ControllerOptions{}.sweep.still.min_agreement);
+  }
+  CHECK(b.count(EventType::kSweepFailed) == 0);
 }
 
 TEST_CASE("a bumper stuck pressed is left out of motion after a few back-offs", "[integration]") {
