@@ -14,6 +14,9 @@ namespace magellan::controller::core {
 
 void check(const ExecutiveOptions& o, const base::OptionCheck& c) {
   c.range("arrive_m", o.arrive_m, 0.01, 1.0);
+  c.range("near_m", o.near_m, o.arrive_m, 5.0);
+  c.range("near_progress_m", o.near_progress_m, 0.001, 1.0);
+  c.range("near_stall_s", o.near_stall_s, 0.1, 1e5);
   c.range("link_time_base_s", o.link_time_base_s, 1.0, 1e5);
   c.range("link_time_per_m_s", o.link_time_per_m_s, 0.0, 1e4);
   c.range("no_progress_s", o.no_progress_s, 1.0, 1e5);
@@ -315,6 +318,8 @@ void Controller::nav_start_leg(NavPhase phase, hal::Vec2 to, double limit_s) {
   nav_.leg_start_distance_m = odometry_.state().distance_m;
   nav_.best_remaining_m = (to - nav_.from).norm();
   nav_.best_us = snap_.timestamp_us;
+  nav_.near_best_m = nav_.best_remaining_m;
+  nav_.near_best_us = snap_.timestamp_us;
   driver_.reset();
   nav_phase(phase);
 }
@@ -388,15 +393,23 @@ void Controller::nav_drive(const hal::SensorFrame& frame, hal::CommandFrame& out
     nav_.best_remaining_m = remaining;
     nav_.best_us = snap_.timestamp_us;
   }
+  const ExecutiveOptions& eo = opt_.executive;
+  const bool near = remaining <= eo.near_m;
+  if (!near || remaining + eo.near_progress_m <= nav_.near_best_m) {
+    nav_.near_best_m = remaining;
+    nav_.near_best_us = snap_.timestamp_us;
+  }
   const double elapsed = static_cast<double>(snap_.timestamp_us - nav_.leg_started_us) * 1e-6;
-  if (remaining <= opt_.executive.arrive_m) return nav_leg_done(true, LinkFailure::kTimedOut, out);
-  if (nav_.phase == NavPhase::kTraversing && nav_.rejections_in_row >= opt_.executive.lost_rejections) {
+  if (remaining <= eo.arrive_m) return nav_leg_done(true, LinkFailure::kTimedOut, out);
+  if (nav_.phase == NavPhase::kTraversing && nav_.rejections_in_row >= eo.lost_rejections) {
     nav_link_failed(LinkFailure::kLost, false);  // being lost is not the link's fault
     return nav_lost(LostReason::kRegistrations);
   }
-  if (elapsed > nav_.leg_limit_s) return nav_leg_done(false, LinkFailure::kTimedOut, out);
-  if (static_cast<double>(snap_.timestamp_us - nav_.best_us) * 1e-6 > opt_.executive.no_progress_s)
-    return nav_leg_done(false, LinkFailure::kNoProgress, out);
+  if (near && static_cast<double>(snap_.timestamp_us - nav_.near_best_us) * 1e-6 > eo.near_stall_s)
+    return nav_leg_done(true, LinkFailure::kTimedOut, out);
+  if (elapsed > nav_.leg_limit_s) return nav_leg_done(near, LinkFailure::kTimedOut, out);
+  if (static_cast<double>(snap_.timestamp_us - nav_.best_us) * 1e-6 > eo.no_progress_s)
+    return nav_leg_done(near, LinkFailure::kNoProgress, out);
   if (nav_.switch_pending) {
     const hal::Vec2 d = nav_.to - nav_.from;
     const hal::Vec2 r = o.pose.translation() - nav_.from;

@@ -22,6 +22,13 @@ struct ExecutiveOptions {
   // Odometric arrival: within this of the place's centre the robot halts and recognizes. A
   // place is recognized within the search window (5 cells, 0.6 m) of its centre.
   double arrive_m = 0.12;
+  // Near enough to recognize: within near_m of the centre, a robot that has not got
+  // near_progress_m closer for near_stall_s (someone standing on the place, a chair pushed
+  // onto it), or whose leg would time out or fail for no progress, halts and recognizes where
+  // it is -- well inside the search window, which a person cannot block.
+  double near_m = 0.35;
+  double near_progress_m = 0.05;
+  double near_stall_s = 5.0;
   // A link's time limit: base plus per metre of its length (driving at a third of cruise
   // speed, plus a minute of waiting for people and turning).
   double link_time_base_s = 60.0;
@@ -73,6 +80,8 @@ struct NavState {
   double leg_start_distance_m = 0.0;
   double best_remaining_m = 0.0;
   std::uint64_t best_us = 0;
+  double near_best_m = 0.0;   // closest within near_m (progress by near_progress_m) ...
+  std::uint64_t near_best_us = 0;  // ... and when
   // Recognition the executive waits for.
   bool awaiting = false;
   bool with_prior = false;

@@ -110,6 +110,8 @@ std::uint64_t Controller::state_hash() const {
   h.add(nav_.leg_started_us);
   h.add(nav_.best_remaining_m);
   h.add(nav_.best_us);
+  h.add(nav_.near_best_m);
+  h.add(nav_.near_best_us);
   h.add(nav_.awaiting);
   h.add(nav_.with_prior);
   h.add(nav_.attempts);

@@ -191,6 +191,9 @@ template <class V> void fields(const std::string& p, ctl::navigation::Navigation
 
 template <class V> void fields(const std::string& p, ctl::core::ExecutiveOptions& o, V& v) {
   v(p + "arrive_m", o.arrive_m);
+  v(p + "near_m", o.near_m);
+  v(p + "near_progress_m", o.near_progress_m);
+  v(p + "near_stall_s", o.near_stall_s);
   v(p + "link_time_base_s", o.link_time_base_s);
   v(p + "link_time_per_m_s", o.link_time_per_m_s);
   v(p + "no_progress_s", o.no_progress_s);
