@@ -216,10 +216,16 @@ void Controller::on(const Command& c, const AddLink& m, hal::CommandFrame&) {
   emit(c.id, Severity::kInfo, LinkAdded{link, from, to, map_.link(link).confidence});
 }
 
-void Controller::step_recognition(hal::CommandFrame& out) {
+void Controller::step_recognition(const hal::SensorFrame& frame, hal::CommandFrame& out) {
   ++snap_.job_ticks;
   snap_.job_work += opt_.job_budget_per_tick;
   if (recognizer_.step(opt_.job_budget_per_tick) == match::SearchStatus::kDone) {
+    // The base has stood still while the job ran (the turret back at its start heading): an
+    // answer for where the sweep was is not one for a robot carried off since.
+    const bool moved = sweep_purpose_ == SweepPurpose::kRecognition &&
+                       still_.compare(frame, odometry_.state().turret_rad) == motion::StillVerdict::kMoved;
+    snap_.sweep_still_agreement = std::min(snap_.sweep_still_agreement, still_.lowest_agreement());
+    if (moved) return fail_sweep(SweepFailure::kMoved);
     snap_.activity = Activity::kIdle;
     recognition_finished_ = true;
     const recognition::RecognitionResult& r = recognizer_.result();
@@ -276,6 +282,8 @@ void Controller::step_localization(const hal::SensorFrame& frame, hal::CommandFr
     return;
   }
   nav_.rejections_in_row = 0;
+  nav_.registered = true;
+  nav_.registered_at_m = odometry_.state().distance_m;
   const hal::Pose2 before = odometry_.state().pose;
   const hal::Pose2 correction = localizer_.correction_for(before);
   const hal::Pose2 after = define_pose(correction * before, out);
@@ -383,7 +391,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& raw) {
   if (snap_.activity == Activity::kSweeping) {
     step_sweep(frame, &v);
   } else if (snap_.activity == Activity::kRecognizing) {
-    step_recognition(out);
+    step_recognition(frame, out);
   } else if (snap_.activity == Activity::kStretch) {
     // The base keeps to its goal, if it has one; localization waits as it does for a sweep.
     step_motion(frame, &v);
@@ -395,7 +403,7 @@ hal::CommandFrame Controller::tick(const hal::SensorFrame& raw) {
     // While the base drives, the turret scans for the short-term grids (see LocalizerOptions).
     const double scan = opt_.localization.turret_scan_radps;
     const bool nav_driving = nav_.phase == NavPhase::kTraversing || nav_.phase == NavPhase::kReturning ||
-                             nav_.phase == NavPhase::kShortMove;
+                             nav_.phase == NavPhase::kShortMove || nav_.phase == NavPhase::kApproaching;
     if (opt_.localization.enabled && scan != 0.0 && snap_.active_room.valid() &&
         (motion_.mode() == motion::MotionMode::kDriving || nav_driving))
       v.turret_radps = std::clamp(scan, -robot_.base.max_turret_radps, robot_.base.max_turret_radps);

@@ -154,6 +154,12 @@ class Controller {
   void nav_phase(NavPhase p);
   void nav_recognize(bool with_prior);
   void nav_recognition_done(hal::CommandFrame& out);
+  // Whether an answer sought with the pose prior puts the robot where odometry does.
+  bool nav_agrees_with_odometry(const recognition::RecognitionResult& r) const;
+  // Whether continuous localization registered the pose moments ago (trust_travel_m), and
+  // going on from the nearest place by it.
+  bool nav_pose_trusted() const;
+  void nav_by_odometry();
   void nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   void nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   void nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
@@ -172,6 +178,8 @@ class Controller {
                  bool resolved);
   void nav_plan();
   void nav_start_link();
+  // Recognized at the goal: drive to its centre and confirm there (NavPhase::kApproaching).
+  void nav_approach();
   void nav_start_leg(NavPhase phase, hal::Vec2 to, double limit_s);
   void nav_drive(const hal::SensorFrame& frame, hal::CommandFrame& out, motion::Velocities* v);
   void nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& out);
@@ -196,7 +204,7 @@ class Controller {
   grid::TurretPose sweep_pose(const motion::OdometryState& o) const;
   void finish_sweep();
   void fail_sweep(SweepFailure why);  // the sweep ends without a grid; SweepFailed says why
-  void step_recognition(hal::CommandFrame& out);
+  void step_recognition(const hal::SensorFrame& frame, hal::CommandFrame& out);
   void step_motion(const hal::SensorFrame& frame, motion::Velocities* v);
   // Compares place grids (look-alike places) with the work this tick has left.
   void step_similarity();

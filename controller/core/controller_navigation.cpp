@@ -28,6 +28,7 @@ void check(const ExecutiveOptions& o, const base::OptionCheck& c) {
   c.range("relocalize_attempts", o.relocalize_attempts, 1, 20);
   c.range("max_replans", o.max_replans, 0, 1000);
   c.range("room_switch_fraction", o.room_switch_fraction, 0.0, 1.0);
+  c.range("trust_travel_m", o.trust_travel_m, 0.0, 1e3);
 }
 
 namespace {
@@ -99,7 +100,7 @@ void Controller::step_navigation(const hal::SensorFrame& frame, hal::CommandFram
     return;
   }
   if (nav_.phase == NavPhase::kTraversing || nav_.phase == NavPhase::kReturning ||
-      nav_.phase == NavPhase::kShortMove)
+      nav_.phase == NavPhase::kShortMove || nav_.phase == NavPhase::kApproaching)
     nav_drive(frame, out, v);
 }
 
@@ -126,6 +127,45 @@ void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in
   nav_.current = place;
   nav_.rejections_in_row = 0;
   emit(nav_.command_id, Severity::kInfo, Localized{place, global, resolved, nav_.hypothesis});
+}
+
+bool Controller::nav_agrees_with_odometry(const recognition::RecognitionResult& r) const {
+  // A sweep taken beyond a place's search window (a return that did not get there) can still
+  // match it, at a pose the robot is not at: an answer sought with the pose prior must put the
+  // robot where odometry does, within three of the prior's sigmas and kReachRad of heading.
+  // Without the prior (a kidnapped robot's odometry means nothing) there is nothing to check.
+  constexpr double kReachRad = 0.3;
+  if (!nav_.with_prior) return true;
+  const auto t = map_.transform_between(r.room, snap_.active_room);
+  if (!t) return false;
+  const hal::Pose2 odo = odometry_.state().pose;
+  const hal::Pose2 now = *t * (r.pose_in_room * (sweep_frame_.inverse() * odo));
+  return (now.translation() - odo.translation()).norm() <= 3.0 * opt_.executive.prior_sigma_m &&
+         std::abs(hal::wrap_angle(now.theta - odo.theta)) <= kReachRad;
+}
+
+bool Controller::nav_pose_trusted() const {
+  return nav_.registered && nav_.rejections_in_row == 0 &&
+         odometry_.state().distance_m - nav_.registered_at_m <= opt_.executive.trust_travel_m;
+}
+
+void Controller::nav_by_odometry() {
+  // The nearest place to the registered pose (in the active room's frame).
+  const hal::Vec2 here = odometry_.state().pose.translation();
+  PlaceId best;
+  double best_d = 0.0;
+  for (const PlaceId p : map::places(map_)) {
+    const auto at = place_in_active(p);
+    if (!at) continue;
+    const double d = (*at - here).norm();
+    if (!best.valid() || d < best_d) best = p, best_d = d;
+  }
+  if (!best.valid()) return nav_recognize(false);
+  nav_.current = best;
+  Localized l{best, false, false, false};
+  l.by_odometry = true;
+  emit(nav_.command_id, Severity::kInfo, l);
+  nav_plan();
 }
 
 void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
@@ -213,6 +253,21 @@ void Controller::nav_hypothesis_from(const recognition::Candidate* candidates, i
 }
 
 void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
+  if (nav_.approaching) {
+    // At the goal's centre after being recognized there away from a link's arrival: this
+    // recognition, with the pose prior and agreeing with odometry, is the arrival -- when it
+    // pins the pose to the goal's search window. The approach followed an answer that may
+    // have slid (matched beyond the window, along a corridor), and its prior is that answer.
+    nav_.approaching = false;
+    const recognition::PoseUncertainty& u = r.uncertainty;
+    const double window_m = opt_.recognition.search.search.window_cells * opt_.grid.resolution_m;
+    const bool pinned = !u.valid || u.major_m <= window_m;
+    if (recognized(r) && r.place == nav_.goal && pinned && nav_agrees_with_odometry(r)) {
+      nav_adopt(r.place, r.room, r.pose_in_room, out, false, r.resolved_by_prior);
+      return nav_finish(NavOutcome::kArrived);
+    }
+    return nav_lost(LostReason::kDisagreement);
+  }
   if (nav_.hypothesis) {
     // The start was a hypothesis: a recognized arrival settles it; the link learns nothing.
     nav_.hypothesis = false;
@@ -255,7 +310,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
       return nav_lost(LostReason::kDisagreement);
     }
   }
-  if (recognized(r) && r.place == nav_.target) {
+  if (recognized(r) && r.place == nav_.target && nav_agrees_with_odometry(r)) {
     const int n = network_.record(map_, nav_.link, true, snap_.timestamp_us, changes_.data(),
                                   static_cast<int>(changes_.size()));
     emit(nav_.command_id, Severity::kInfo,
@@ -270,15 +325,16 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     return nav_start_link();
   }
   // The robot is not where it thinks: the link failed, and it is lost until recognized.
-  nav_link_failed(recognized(r) ? LinkFailure::kWrongPlace : LinkFailure::kNotConfirmed, true);
+  nav_link_failed(recognized(r) && r.place != nav_.target ? LinkFailure::kWrongPlace : LinkFailure::kNotConfirmed, true);
   nav_lost(LostReason::kDisagreement);
 }
 
 void Controller::nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
-  if (recognized(r)) {
+  if (recognized(r) && nav_agrees_with_odometry(r)) {
     nav_adopt(r.place, r.room, r.pose_in_room, out, !nav_.with_prior, r.resolved_by_prior);
     return nav_plan();
   }
+  if (nav_.with_prior && nav_pose_trusted()) return nav_by_odometry();
   if (nav_.with_prior) return nav_recognize(false);  // without the prior: wherever it is
   if (++nav_.attempts > opt_.executive.relocalize_attempts) return nav_finish(NavOutcome::kNotRecognized);
   nav_short_move(NavPhase::kRelocalizing);
@@ -294,7 +350,10 @@ void Controller::nav_learn(int count) {
 
 void Controller::nav_plan() {
   nav_learn(network_.recover(map_, snap_.timestamp_us, changes_.data(), static_cast<int>(changes_.size())));
-  if (nav_.current == nav_.goal) return nav_finish(NavOutcome::kArrived);
+  // Recognized at the goal by a start, a re-localization or a settled hypothesis -- wherever
+  // within the search window, or beyond it by a match that slid -- is not yet an arrival: to
+  // the centre, and confirm there as at the end of a link.
+  if (nav_.current == nav_.goal) return nav_approach();
   if (nav_.replans > opt_.executive.max_replans) return nav_finish(NavOutcome::kGaveUp);
   if (!network_.plan(map_, nav_.current, nav_.goal, &nav_.route)) return nav_finish(NavOutcome::kNoRoute);
   emit(nav_.command_id, Severity::kInfo, RoutePlanned{nav_.current, nav_.goal, nav_.route, nav_.replans});
@@ -322,6 +381,16 @@ void Controller::nav_start_leg(NavPhase phase, hal::Vec2 to, double limit_s) {
   nav_.near_best_us = snap_.timestamp_us;
   driver_.reset();
   nav_phase(phase);
+}
+
+void Controller::nav_approach() {
+  const auto to = place_in_active(nav_.goal);
+  if (!to || ++nav_.approaches > opt_.executive.relocalize_attempts) return nav_finish(NavOutcome::kNotRecognized);
+  nav_.target = nav_.goal;
+  nav_.target_room = map_.place(nav_.goal).room;
+  nav_start_leg(NavPhase::kApproaching, *to,
+                opt_.executive.link_time_base_s +
+                    opt_.executive.link_time_per_m_s * (*to - odometry_.state().pose.translation()).norm());
 }
 
 void Controller::nav_start_link() {
@@ -356,6 +425,7 @@ void Controller::nav_short_move(NavPhase after) {
 
 void Controller::nav_lost(LostReason why) {
   emit(nav_.command_id, Severity::kWarning, LostDetected{why});
+  nav_.registered = false;  // odometry means nothing until a registration is accepted again
   nav_.hypothesis = false;
   nav_.candidate_count = 0;
   nav_.current = PlaceId{};
@@ -459,6 +529,12 @@ void Controller::nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& 
     case NavPhase::kShortMove:
       nav_phase(nav_.after_move);
       return nav_recognize(false);
+    case NavPhase::kApproaching:
+      // Arrived or not (someone on the place: near enough), the robot recognizes where it
+      // stopped, with the prior; only an answer at the goal agreeing with odometry ends the trip.
+      nav_phase(NavPhase::kConfirming);
+      nav_.approaching = true;
+      return nav_recognize(true);
     default: return;
   }
 }

@@ -107,6 +107,7 @@ void Controller::start_stretch(SweepPurpose purpose, RoomId target, const Comman
   sweep_command_ = c;
   if (purpose != SweepPurpose::kRoomViewpoint) scratch_grid_.clear();
   localizer_.reset();  // as for a sweep: a room stretch changes a room grid
+  still_.stop();       // the base travels through a stretch
   snap_.activity = Activity::kStretch;
   snap_.sweep_sets_taken = 0;
   snap_.sweep_sets_total = s.scans;

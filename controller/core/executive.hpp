@@ -40,6 +40,11 @@ struct ExecutiveOptions {
   // Lost: this many registrations rejected in a row while driving (about one every metre:
   // the short-term grids mature every 8 ft, three staggered).
   int lost_rejections = 4;
+  // A pose registered within this much travel, no registration rejected since, is trusted
+  // over a re-localization that contradicts it or answers nothing: the robot goes on from the
+  // nearest place by that pose. A failed link's return that did not get to its place sweeps
+  // off the place's centre, where a sweep can match a place at a pose the robot is not at.
+  double trust_travel_m = 3.0;
   // Pose prior of arrival and re-localization recognitions (paper 2.3: the robot knew
   // roughly where it was).
   double prior_sigma_m = 0.5;
@@ -84,6 +89,8 @@ struct NavState {
   std::uint64_t near_best_us = 0;  // ... and when
   // Recognition the executive waits for.
   bool awaiting = false;
+  bool approaching = false;   // the confirming recognition ends an approach (nav_approach)
+  int approaches = 0;         // approaches to the goal in this navigation
   bool with_prior = false;
   int attempts = 0;           // short moves / re-localizations so far
   // Ambiguity at the start: the candidates and the pose (odometry) they were seen at.
@@ -92,6 +99,8 @@ struct NavState {
   hal::Pose2 candidates_at;
   NavPhase after_move = NavPhase::kRecognizingStart;  // what the short move serves
   int rejections_in_row = 0;  // registrations rejected since the last accepted one
+  bool registered = false;    // a registration was accepted since the robot was last lost ...
+  double registered_at_m = 0.0;  // ... at this odometry distance
   // The start is a hypothesis: look-alike places a short move cannot tell apart. The first
   // link is driven from the best candidate and its arrival recognized globally; only a
   // recognized arrival settles where the robot started, and nothing is learned before.

@@ -101,6 +101,7 @@ const char* to_string(NavPhase p) {
     case NavPhase::kIdle: return "idle";
     case NavPhase::kRecognizingStart: return "recognizing start";
     case NavPhase::kShortMove: return "short move";
+    case NavPhase::kApproaching: return "approaching";
     case NavPhase::kTraversing: return "traversing";
     case NavPhase::kConfirming: return "confirming";
     case NavPhase::kReturning: return "returning";

@@ -287,6 +287,8 @@ enum class NavPhase : std::uint8_t {
   kConfirming,        // halted at odometric arrival: recognizing the place
   kReturning,         // after a failed link: back to the nearer of its places
   kRelocalizing,      // recognizing again after a failure or when lost
+  kApproaching,       // recognized at the goal away from a link's arrival: to its centre, to
+                      // confirm there
 };
 const char* to_string(NavPhase p);
 
@@ -307,6 +309,10 @@ struct Localized {
   // A hypothesis among look-alike places (the best candidate), to be settled by recognizing
   // the first arrival globally (see NavState::hypothesis); nothing is learned until then.
   bool hypothesis = false;
+  // Not recognized: the nearest place to a pose that continuous localization registered
+  // moments ago, which a re-localization's sweep away from any place contradicted
+  // (ExecutiveOptions::trust_travel_m).
+  bool by_odometry = false;
 };
 // A route from `from` to the goal: route.links in order, with its cost.
 struct RoutePlanned {

@@ -112,6 +112,10 @@ std::uint64_t Controller::state_hash() const {
   h.add(nav_.best_us);
   h.add(nav_.near_best_m);
   h.add(nav_.near_best_us);
+  h.add(nav_.approaching);
+  h.add(nav_.approaches);
+  h.add(nav_.registered);
+  h.add(nav_.registered_at_m);
   h.add(nav_.awaiting);
   h.add(nav_.with_prior);
   h.add(nav_.attempts);

@@ -89,14 +89,21 @@ StillVerdict StillCheck::compare(const hal::SensorFrame& f, double turret_rad) {
   // The laser only at the first snapshot's own heading: its arc is narrower than a set's step.
   const bool laser = laser_count_ > 0 && f.laser_count == laser_count_ &&
                      std::abs(hal::wrap_angle(f.laser_turret_rad - laser_turret_)) <= opt_.align_rad;
-  double best = -1.0;
-  for (int s = 0; s < snapshot_count_; ++s)
-    best = std::max(best, agreement(now, snapshots_[s], laser && s == 0 ? &f : nullptr));
+  // Against each earlier snapshot; the upper median decides: one spoilt snapshot (a person
+  // in front at the first set) is outvoted, and a snapshot from after a move that went
+  // unnoticed cannot vouch on its own for those after it.
+  std::array<double, kSnapshots> a{};
+  int compared = 0;
+  for (int s = 0; s < snapshot_count_; ++s) {
+    const double v = agreement(now, snapshots_[s], laser && s == 0 ? &f : nullptr);
+    if (v >= 0) a[static_cast<std::size_t>(compared++)] = v;
+  }
   if (snapshot_count_ < kSnapshots) snapshots_[snapshot_count_++] = now;
-  if (best < 0) return StillVerdict::kUnchecked;
-  last_ = best;
-  lowest_ = std::min(lowest_, best);
-  return best < opt_.min_agreement ? StillVerdict::kMoved : StillVerdict::kStill;
+  if (compared == 0) return StillVerdict::kUnchecked;
+  std::sort(a.begin(), a.begin() + compared);
+  last_ = a[static_cast<std::size_t>(compared / 2)];
+  lowest_ = std::min(lowest_, last_);
+  return last_ < opt_.min_agreement ? StillVerdict::kMoved : StillVerdict::kStill;
 }
 
 std::uint64_t StillCheck::state_hash() const {

@@ -52,6 +52,8 @@ class StillCheck {
   // The first snapshot: this frame's sonar ranges at turret heading turret_rad (encoder frame)
   // and its laser scan, if it has one.
   void begin(const hal::SensorFrame& f, double turret_rad);
+  // Nothing to check until the next begin() (a stretch: the base moves on purpose).
+  void stop() { active_ = false; }
   // A later set: compared with the earlier snapshots if its bearings line up with theirs.
   StillVerdict compare(const hal::SensorFrame& f, double turret_rad);
 

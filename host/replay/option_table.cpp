@@ -194,6 +194,7 @@ template <class V> void fields(const std::string& p, ctl::core::ExecutiveOptions
   v(p + "near_m", o.near_m);
   v(p + "near_progress_m", o.near_progress_m);
   v(p + "near_stall_s", o.near_stall_s);
+  v(p + "trust_travel_m", o.trust_travel_m);
   v(p + "link_time_base_s", o.link_time_base_s);
   v(p + "link_time_per_m_s", o.link_time_per_m_s);
   v(p + "no_progress_s", o.no_progress_s);

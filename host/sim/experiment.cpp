@@ -52,9 +52,15 @@ std::string describe(const Event& e, const core::Controller& ctl) {
   s << "t=" << fixed(t, 1) << "s ";
   if (const auto* m = e.get<core::Recognized>()) {
     s << "recognized: " << controller::recognition::to_string(m->result.status) << " " << (m->place_name.empty() ? "-" : std::string(m->place_name.view()))
-      << " (margin " << m->result.margin << (m->result.resolved_by_prior ? ", resolved by the pose prior" : "") << ")";
+      << " (margin " << m->result.margin << (m->result.resolved_by_prior ? ", resolved by the pose prior" : "");
+    const controller::recognition::PoseUncertainty& u = m->result.uncertainty;
+    if (u.valid && m->result.status == controller::recognition::RecognitionStatus::kRecognized)
+      s << ", +-" << fixed(u.major_m * kInchesPerMetre, 0) << " in along " << fixed(u.major_direction_rad * kDeg, 0)
+        << " deg" << (u.flat ? ", flat" : "");
+    s << ")";
   } else if (const auto* m = e.get<core::Localized>()) {
-    s << "localized at " << name_of(ctl, m->place) << (m->global ? " (global)" : " (with pose prior)")
+    if (m->by_odometry) s << "nearest place " << name_of(ctl, m->place) << " by the registered pose";
+    else s << "localized at " << name_of(ctl, m->place) << (m->global ? " (global)" : " (with pose prior)")
       << (m->resolved ? ", ambiguity resolved" : "") << (m->hypothesis ? ", a hypothesis among look-alikes" : "");
   } else if (const auto* m = e.get<core::RoutePlanned>()) {
     s << (m->replans == 0 ? "plan: " : "re-plan: ") << name_of(ctl, m->from);
@@ -75,6 +81,8 @@ std::string describe(const Event& e, const core::Controller& ctl) {
       << fixed(m->after, 3) << " (" << controller::navigation::to_string(m->reason) << ")";
   } else if (const auto* m = e.get<core::LostDetected>()) {
     s << "lost (" << to_string(m->reason) << "): stop and recognize globally";
+  } else if (const auto* m = e.get<core::SweepFailed>()) {
+    s << "sweep failed: " << to_string(m->reason);
   } else if (const auto* m = e.get<core::RoomChanged>()) {
     s << "room " << ctl.map().room(m->room).name.view();
   } else if (const auto* m = e.get<core::NavigationFinished>()) {

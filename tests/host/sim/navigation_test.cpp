@@ -164,3 +164,51 @@ TEST_CASE("the executive allocates nothing in the tick while it navigates", "[in
   CHECK(arrived);
   CHECK(links >= 2);
 }
+
+// Carried off while it sweeps to confirm an arrival: the sweep's ranges stop agreeing with
+// its first sets', the sweep fails and the robot recognizes where it is instead of confirming
+// a place it has been taken from (before, this arrival was "confirmed" 2.5 m from the place).
+TEST_CASE("a robot carried away during its arrival sweep does not confirm the arrival", "[integration]") {
+  ExperimentOptions o;
+  o.world = "ncarai";
+  o.trip_from = "library_south";
+  o.trip_to = "office_west";
+  o.kidnap_at_s = 100.0;  // the arrival sweep at office_west is under way
+  o.seed = 6;
+  int moved = 0, lost = 0;
+  const ExperimentResult r = host::sim::run_experiment(o, [&](int, const Event& e, const std::string&) {
+    if (const auto* f = e.get<controller::core::SweepFailed>())
+      moved += f->reason == controller::core::SweepFailure::kMoved ? 1 : 0;
+    if (e.get<controller::core::LostDetected>() && moved > 0) ++lost;
+  });
+  const TaskRecord& t = r.tasks.front();
+  REQUIRE(t.kidnapped_at_s > 0);
+  CHECK(moved >= 1);
+  CHECK(lost >= 1);
+  CHECK(t.noticed_after_s >= 0);
+  CHECK(t.noticed_after_s <= 30.0);
+  CHECK(t.succeeded);  // truly at office_west in the end (the harness checks the truth)
+  CHECK(t.collisions == 0);
+}
+
+// Put down at its goal: the start recognition names it, which is not an arrival -- the robot
+// drives to the centre and confirms there with the pose prior.
+TEST_CASE("a trip that starts at its goal approaches the centre and confirms it", "[integration]") {
+  ExperimentOptions o;
+  o.world = "ncarai";
+  o.trip_from = "office_west";
+  o.trip_to = "office_west";
+  o.seed = 3;
+  int approaching = 0, recognitions = 0;
+  const ExperimentResult r = host::sim::run_experiment(o, [&](int, const Event& e, const std::string&) {
+    if (const auto* p = e.get<controller::core::PhaseChanged>())
+      approaching += p->phase == controller::core::NavPhase::kApproaching ? 1 : 0;
+    if (e.get<controller::core::Recognized>()) ++recognitions;
+  });
+  const TaskRecord& t = r.tasks.front();
+  CHECK(approaching == 1);
+  CHECK(recognitions == 2);  // the start, and the confirmation at the centre
+  CHECK(t.succeeded);
+  CHECK(t.links == 0);
+  CHECK(t.arrival_offset_in < 12.0);
+}
