@@ -530,8 +530,10 @@ void Controller::nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& 
       nav_phase(nav_.after_move);
       return nav_recognize(false);
     case NavPhase::kApproaching:
-      // Arrived or not (someone on the place: near enough), the robot recognizes where it
+      // Kept from the centre (someone walking up and down in front) with a registered pose:
+      // another approach, not a sweep off the place. Else the robot recognizes where it
       // stopped, with the prior; only an answer at the goal agreeing with odometry ends the trip.
+      if (!arrived && nav_pose_trusted()) return nav_approach();
       nav_phase(NavPhase::kConfirming);
       nav_.approaching = true;
       return nav_recognize(true);
