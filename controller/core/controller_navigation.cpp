@@ -33,6 +33,9 @@ void check(const ExecutiveOptions& o, const base::OptionCheck& c) {
 
 namespace {
 using recognition::RecognitionStatus;
+// Two headings of the robot (a prediction and an answer, odometry and an answer) that are
+// this close are the same pose's.
+constexpr double kReachRad = 0.3;
 bool recognized(const recognition::RecognitionResult& r) {
   return r.status == RecognitionStatus::kRecognized && r.place.valid();
 }
@@ -134,7 +137,6 @@ bool Controller::nav_agrees_with_odometry(const recognition::RecognitionResult& 
   // match it, at a pose the robot is not at: an answer sought with the pose prior must put the
   // robot where odometry does, within three of the prior's sigmas and kReachRad of heading.
   // Without the prior (a kidnapped robot's odometry means nothing) there is nothing to check.
-  constexpr double kReachRad = 0.3;
   if (!nav_.with_prior) return true;
   const auto t = map_.transform_between(r.room, snap_.active_room);
   if (!t) return false;
@@ -199,7 +201,6 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
 int Controller::nav_consistent(const recognition::RecognitionResult& r, const hal::Pose2& motion, double reach_m,
                                bool across_rooms, Candidates& out) const {
   // Each kept candidate, moved by the robot's travel since, predicts where the robot is now.
-  constexpr double kReachRad = 0.3;
   int n = 0;
   for (int j = 0; j < r.candidate_count; ++j) {
     const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
