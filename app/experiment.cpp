@@ -43,7 +43,7 @@ double median_of(const ExperimentResult& r, double TaskRecord::*field) {
 
 int false_arrivals(const ExperimentResult& r) {
   int n = 0;
-  for (const TaskRecord& k : r.tasks) n += k.outcome == "false arrival" ? 1 : 0;
+  for (const TaskRecord& k : r.tasks) n += k.outcome == host::sim::kFalseArrival ? 1 : 0;
   return n;
 }
 

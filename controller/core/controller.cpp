@@ -224,7 +224,7 @@ void Controller::step_recognition(const hal::SensorFrame& frame, hal::CommandFra
     // answer for where the sweep was is not one for a robot carried off since.
     const bool moved = sweep_purpose_ == SweepPurpose::kRecognition &&
                        still_.compare(frame, odometry_.state().turret_rad) == motion::StillVerdict::kMoved;
-    snap_.sweep_still_agreement = std::min(snap_.sweep_still_agreement, still_.lowest_agreement());
+    snap_.sweep_still_agreement = still_.lowest_agreement();
     if (moved) return fail_sweep(SweepFailure::kMoved);
     snap_.activity = Activity::kIdle;
     recognition_finished_ = true;
@@ -232,7 +232,7 @@ void Controller::step_recognition(const hal::SensorFrame& frame, hal::CommandFra
     snap_.last_recognition = r;
     snap_.job_work = r.evaluations;
     // The pose the robot has now: its base has not moved since the sweep began.
-    const hal::Pose2 pose = r.pose_in_room * (sweep_frame_.inverse() * odometry_.state().pose);
+    const hal::Pose2 pose = answer_now(r.pose_in_room);
     emit(sweep_command_.id, Severity::kInfo,
          Recognized{r, pose, r.place.valid() ? map_.place(r.place).name : Name{}});
     pending_apply_ = sweep_command_.get<Recognize>()->apply &&

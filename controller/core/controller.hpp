@@ -155,6 +155,11 @@ class Controller {
   void nav_recognize(bool with_prior);
   void nav_recognition_done(hal::CommandFrame& out);
   // Whether an answer sought with the pose prior puts the robot where odometry does.
+  // Where a recognition answer (the robot at the sweep's start, in its room) puts the robot
+  // now: the base has not moved since the sweep began.
+  hal::Pose2 answer_now(const hal::Pose2& answer_in_room) const {
+    return answer_in_room * (sweep_frame_.inverse() * odometry_.state().pose);
+  }
   bool nav_agrees_with_odometry(const recognition::RecognitionResult& r) const;
   // Whether continuous localization registered the pose moments ago (trust_travel_m), and
   // going on from the nearest place by it.

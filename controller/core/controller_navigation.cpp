@@ -33,9 +33,6 @@ void check(const ExecutiveOptions& o, const base::OptionCheck& c) {
 
 namespace {
 using recognition::RecognitionStatus;
-// Two headings of the robot (a prediction and an answer, odometry and an answer) that are
-// this close are the same pose's.
-constexpr double kReachRad = 0.3;
 bool recognized(const recognition::RecognitionResult& r) {
   return r.status == RecognitionStatus::kRecognized && r.place.valid();
 }
@@ -122,7 +119,7 @@ void Controller::nav_recognition_done(hal::CommandFrame& out) {
 void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in_room, hal::CommandFrame& out,
                            bool global, bool resolved) {
   // The sweep began where the robot still stands: the answer is the pose now.
-  const hal::Pose2 pose = pose_in_room * (sweep_frame_.inverse() * odometry_.state().pose);
+  const hal::Pose2 pose = answer_now(pose_in_room);
   const bool room_changed = snap_.active_room != room;
   snap_.active_room = room;
   report_definition(define_pose(pose, out), nav_.command_id, PoseSource::kRecognition);
@@ -130,44 +127,6 @@ void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in
   nav_.current = place;
   nav_.rejections_in_row = 0;
   emit(nav_.command_id, Severity::kInfo, Localized{place, global, resolved, nav_.hypothesis});
-}
-
-bool Controller::nav_agrees_with_odometry(const recognition::RecognitionResult& r) const {
-  // A sweep taken beyond a place's search window (a return that did not get there) can still
-  // match it, at a pose the robot is not at: an answer sought with the pose prior must put the
-  // robot where odometry does, within three of the prior's sigmas and kReachRad of heading.
-  // Without the prior (a kidnapped robot's odometry means nothing) there is nothing to check.
-  if (!nav_.with_prior) return true;
-  const auto t = map_.transform_between(r.room, snap_.active_room);
-  if (!t) return false;
-  const hal::Pose2 odo = odometry_.state().pose;
-  const hal::Pose2 now = *t * (r.pose_in_room * (sweep_frame_.inverse() * odo));
-  return (now.translation() - odo.translation()).norm() <= 3.0 * opt_.executive.prior_sigma_m &&
-         std::abs(hal::wrap_angle(now.theta - odo.theta)) <= kReachRad;
-}
-
-bool Controller::nav_pose_trusted() const {
-  return nav_.registered && nav_.rejections_in_row == 0 &&
-         odometry_.state().distance_m - nav_.registered_at_m <= opt_.executive.trust_travel_m;
-}
-
-void Controller::nav_by_odometry() {
-  // The nearest place to the registered pose (in the active room's frame).
-  const hal::Vec2 here = odometry_.state().pose.translation();
-  PlaceId best;
-  double best_d = 0.0;
-  for (const PlaceId p : map::places(map_)) {
-    const auto at = place_in_active(p);
-    if (!at) continue;
-    const double d = (*at - here).norm();
-    if (!best.valid() || d < best_d) best = p, best_d = d;
-  }
-  if (!best.valid()) return nav_recognize(false);
-  nav_.current = best;
-  Localized l{best, false, false, false};
-  l.by_odometry = true;
-  emit(nav_.command_id, Severity::kInfo, l);
-  nav_plan();
 }
 
 void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
@@ -198,61 +157,6 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
   nav_short_move(NavPhase::kRecognizingStart);
 }
 
-int Controller::nav_consistent(const recognition::RecognitionResult& r, const hal::Pose2& motion, double reach_m,
-                               bool across_rooms, Candidates& out) const {
-  // Each kept candidate, moved by the robot's travel since, predicts where the robot is now.
-  int n = 0;
-  for (int j = 0; j < r.candidate_count; ++j) {
-    const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
-    for (int i = 0; i < nav_.candidate_count; ++i) {
-      const recognition::Candidate& e = nav_.candidates[static_cast<std::size_t>(i)];
-      hal::Pose2 seen = c.pose_in_room;
-      if (across_rooms) {
-        const auto c_in_e = map_.transform_between(c.room, e.room);
-        if (!c_in_e) continue;
-        seen = *c_in_e * c.pose_in_room;
-      } else if (e.room != c.room) {
-        continue;
-      }
-      const hal::Pose2 predicted = e.pose_in_room * motion;
-      if ((predicted.translation() - seen.translation()).norm() < reach_m &&
-          std::abs(hal::wrap_angle(predicted.theta - seen.theta)) < kReachRad) {
-        out[static_cast<std::size_t>(n++)] = c;
-        break;
-      }
-    }
-  }
-  return n;
-}
-
-bool Controller::nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const {
-  // The candidates of the sweep before the short move, moved by odometry since (same room
-  // only): exactly one new candidate consistent with some prediction settles it.
-  if (nav_.candidate_count == 0) return false;
-  Candidates consistent{};
-  if (nav_consistent(r, nav_.candidates_at.inverse() * sweep_frame_, 0.4, false, consistent) != 1) return false;
-  *found = consistent[0];
-  return true;
-}
-
-int Controller::nav_resolve_hypothesis(const recognition::RecognitionResult& r, Candidates& consistent) const {
-  // The arrival sweep's pose as the hypothesis has it (odometry is in the active room's frame),
-  // in the hypothesis' room; the travel since the start sweep is hypothesis^-1 * that.
-  if (nav_.candidate_count == 0) return 0;
-  const auto to_hypothesis = map_.transform_between(snap_.active_room, nav_.hypothesis_room);
-  if (!to_hypothesis) return 0;
-  const hal::Pose2 motion = nav_.hypothesis_pose.inverse() * (*to_hypothesis * sweep_frame_);
-  return nav_consistent(r, motion, 3.0 * opt_.executive.prior_sigma_m, true, consistent);
-}
-
-void Controller::nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best) {
-  nav_.hypothesis = true;
-  nav_.hypothesis_room = candidates[best].room;
-  nav_.hypothesis_pose = candidates[best].pose_in_room;
-  nav_.candidate_count = count;
-  for (int i = 0; i < count; ++i) nav_.candidates[static_cast<std::size_t>(i)] = candidates[i];
-}
-
 void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
   if (nav_.approaching) {
     // At the goal's centre after being recognized there away from a link's arrival: this
@@ -261,8 +165,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     // have slid (matched beyond the window, along a corridor), and its prior is that answer.
     nav_.approaching = false;
     const recognition::PoseUncertainty& u = r.uncertainty;
-    const double window_m = opt_.recognition.search.search.window_cells * opt_.grid.resolution_m;
-    const bool pinned = !u.valid || u.major_m <= window_m;
+    const bool pinned = !u.valid || u.major_m <= opt_.recognition_window_m();
     if (recognized(r) && r.place == nav_.goal && pinned && nav_agrees_with_odometry(r)) {
       nav_adopt(r.place, r.room, r.pose_in_room, out, false, r.resolved_by_prior);
       return nav_finish(NavOutcome::kArrived);
@@ -376,10 +279,8 @@ void Controller::nav_start_leg(NavPhase phase, hal::Vec2 to, double limit_s) {
   nav_.leg_started_us = snap_.timestamp_us;
   nav_.leg_limit_s = limit_s;
   nav_.leg_start_distance_m = odometry_.state().distance_m;
-  nav_.best_remaining_m = (to - nav_.from).norm();
-  nav_.best_us = snap_.timestamp_us;
-  nav_.near_best_m = nav_.best_remaining_m;
-  nav_.near_best_us = snap_.timestamp_us;
+  nav_.progress.restart((to - nav_.from).norm(), snap_.timestamp_us);
+  nav_.near = nav_.progress;
   driver_.reset();
   nav_phase(phase);
 }
@@ -460,26 +361,22 @@ void Controller::nav_switch_room(hal::CommandFrame& out) {
 void Controller::nav_drive(const hal::SensorFrame& frame, hal::CommandFrame& out, motion::Velocities* v) {
   const motion::OdometryState& o = odometry_.state();
   const double remaining = (nav_.to - o.pose.translation()).norm();
-  if (remaining + opt_.executive.progress_m <= nav_.best_remaining_m) {
-    nav_.best_remaining_m = remaining;
-    nav_.best_us = snap_.timestamp_us;
-  }
   const ExecutiveOptions& eo = opt_.executive;
+  const std::uint64_t now = snap_.timestamp_us;
+  nav_.progress.update(remaining, eo.progress_m, now);
   const bool near = remaining <= eo.near_m;
-  if (!near || remaining + eo.near_progress_m <= nav_.near_best_m) {
-    nav_.near_best_m = remaining;
-    nav_.near_best_us = snap_.timestamp_us;
-  }
+  if (near) nav_.near.update(remaining, eo.near_progress_m, now);
+  else nav_.near.restart(remaining, now);
   const double elapsed = static_cast<double>(snap_.timestamp_us - nav_.leg_started_us) * 1e-6;
   if (remaining <= eo.arrive_m) return nav_leg_done(true, LinkFailure::kTimedOut, out);
   if (nav_.phase == NavPhase::kTraversing && nav_.rejections_in_row >= eo.lost_rejections) {
     nav_link_failed(LinkFailure::kLost, false);  // being lost is not the link's fault
     return nav_lost(LostReason::kRegistrations);
   }
-  if (near && static_cast<double>(snap_.timestamp_us - nav_.near_best_us) * 1e-6 > eo.near_stall_s)
+  if (near && nav_.near.stalled_s(now) > eo.near_stall_s)
     return nav_leg_done(true, LinkFailure::kTimedOut, out);
   if (elapsed > nav_.leg_limit_s) return nav_leg_done(near, LinkFailure::kTimedOut, out);
-  if (static_cast<double>(snap_.timestamp_us - nav_.best_us) * 1e-6 > eo.no_progress_s)
+  if (nav_.progress.stalled_s(now) > eo.no_progress_s)
     return nav_leg_done(near, LinkFailure::kNoProgress, out);
   if (nav_.switch_pending) {
     const hal::Vec2 d = nav_.to - nav_.from;

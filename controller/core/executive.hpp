@@ -62,6 +62,17 @@ struct ExecutiveOptions {
 
 void check(const ExecutiveOptions& o, const base::OptionCheck& c);
 
+// The closest a leg has come to its end, and when it last came `step` closer.
+struct ProgressWatch {
+  double best_m = 0.0;
+  std::uint64_t since_us = 0;
+  void restart(double m, std::uint64_t now_us) { best_m = m, since_us = now_us; }
+  void update(double m, double step, std::uint64_t now_us) {
+    if (m + step <= best_m) restart(m, now_us);
+  }
+  double stalled_s(std::uint64_t now_us) const { return static_cast<double>(now_us - since_us) * 1e-6; }
+};
+
 // The executive's state (hashed by the controller).
 struct NavState {
   NavPhase phase = NavPhase::kIdle;
@@ -83,10 +94,9 @@ struct NavState {
   std::uint64_t leg_started_us = 0;
   double leg_limit_s = 0.0;
   double leg_start_distance_m = 0.0;
-  double best_remaining_m = 0.0;
-  std::uint64_t best_us = 0;
-  double near_best_m = 0.0;   // closest within near_m (progress by near_progress_m) ...
-  std::uint64_t near_best_us = 0;  // ... and when
+  // Progress towards the leg's end: by progress_m, and within near_m by near_progress_m.
+  ProgressWatch progress;
+  ProgressWatch near;
   // Recognition the executive waits for.
   bool awaiting = false;
   bool approaching = false;   // the confirming recognition ends an approach (nav_approach)

@@ -62,6 +62,9 @@ struct ControllerOptions {
   grid::SonarGateOptions sonar_gate;        // sweeps: sonar ranges the laser contradicts dropped
   motion::SweepOptions sweep;               // turret sweep at viewpoints and places
   recognition::RecognizerOptions recognition;
+  // How far from a place's centre recognition looks for it (the search window, m): within it
+  // a sweep can be recognized at the place, and an arrival is one.
+  double recognition_window_m() const { return recognition.search.search.window_cells * grid.resolution_m; }
   // Work units (match evaluations, rotated copies) a job may spend in one tick.
   std::int64_t job_budget_per_tick = 60000;
   motion::MotionOptions motion;

@@ -100,8 +100,9 @@ StillVerdict StillCheck::compare(const hal::SensorFrame& f, double turret_rad) {
   }
   if (snapshot_count_ < kSnapshots) snapshots_[snapshot_count_++] = now;
   if (compared == 0) return StillVerdict::kUnchecked;
-  std::sort(a.begin(), a.begin() + compared);
-  last_ = a[static_cast<std::size_t>(compared / 2)];
+  const auto middle = a.begin() + compared / 2;
+  std::nth_element(a.begin(), middle, a.begin() + compared);
+  last_ = *middle;
   lowest_ = std::min(lowest_, last_);
   return last_ < opt_.min_agreement ? StillVerdict::kMoved : StillVerdict::kStill;
 }

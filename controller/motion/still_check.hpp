@@ -11,9 +11,10 @@
 // ranges by bearing and compares it with each earlier snapshot: the share of the compared
 // beams that agree (both "no echo", or within tolerance_m plus tolerance_fraction of the
 // longer range; a beam at its minimum range -- someone against the robot -- tells nothing).
-// The base moved when the new snapshot agrees with none of the earlier ones: a person, or an
-// echo that changed, spoils one snapshot's agreement with some of the others, not with all;
-// another room changes nearly every beam against every snapshot taken before it.
+// The upper median of those shares decides: below min_agreement the base moved. A person, or
+// an echo that changed, spoils one snapshot's agreement with some of the others, not with
+// most; another room changes nearly every beam against every snapshot taken before it, and a
+// snapshot from after a move that went unnoticed cannot vouch on its own for those after it.
 #pragma once
 
 #include <array>
@@ -31,7 +32,7 @@ struct StillCheckOptions {
   double tolerance_fraction = 0.05;  // ... plus this share of the longer one
   double align_rad = 0.01;           // headings this close count as the same bearing
   int min_beams = 8;                 // fewer compared beams decide nothing
-  double min_agreement = 0.35;       // agreeing less with every earlier snapshot: moved
+  double min_agreement = 0.35;       // upper median of the agreements below this: moved
 };
 
 void check(const StillCheckOptions& o, const base::OptionCheck& c);
@@ -57,7 +58,7 @@ class StillCheck {
   // A later set: compared with the earlier snapshots if its bearings line up with theirs.
   StillVerdict compare(const hal::SensorFrame& f, double turret_rad);
 
-  // The best agreement of the last snapshot compared (1 before any), and the lowest of those
+  // The upper median agreement of the last snapshot compared (1 before any), and the lowest of those
   // over the sweep.
   double last_agreement() const { return last_; }
   double lowest_agreement() const { return lowest_; }

@@ -340,11 +340,9 @@ void run_task(Run& r, TaskRecord& t, ContactWatch& contacts) {
   // the goal place is recognized, within the search window of its centre (the truth, as for
   // contacts). A robot that says "arrived" farther off -- confirmed by a wrong recognition, or
   // carried away during its confirming sweep -- made a false arrival.
-  const core::ControllerOptions& co = r.ctl.options();
-  const double reach_m = co.recognition.search.search.window_cells * co.grid.resolution_m;
-  if (t.succeeded && offset_m > reach_m) {
+  if (t.succeeded && offset_m > r.ctl.options().recognition_window_m()) {
     t.succeeded = false;
-    t.outcome = "false arrival";
+    t.outcome = kFalseArrival;
   }
 }
 

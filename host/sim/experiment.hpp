@@ -37,6 +37,9 @@ struct ExperimentOptions {
   ObserverFactory observe;  // watches every tick of the run, teaching included (--record)
 };
 
+// The outcome of a task whose robot said "arrived" away from the goal (TaskRecord::succeeded).
+inline constexpr const char* kFalseArrival = "false arrival";
+
 struct TaskRecord {
   int index = 0;
   std::string from, to;

@@ -29,14 +29,20 @@ std::string fingerprint(const ExperimentResult& r) {
   return s.str();
 }
 
+// One trip on the NCARAI world, from near one place to another.
+ExperimentOptions ncarai_trip(const char* from, const char* to, std::uint64_t seed) {
+  ExperimentOptions o;
+  o.world = "ncarai";
+  o.trip_from = from;
+  o.trip_to = to;
+  o.seed = seed;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("one trip: start recognized, every arrival confirmed, no contact", "[integration]") {
-  ExperimentOptions o;
-  o.world = "ncarai";
-  o.trip_from = "library_north";
-  o.trip_to = "office_west";
-  o.seed = 3;
+  ExperimentOptions o = ncarai_trip("library_north", "office_west", 3);
   std::vector<EventType> seen;
   const ExperimentResult r = host::sim::run_experiment(o, [&](int, const Event& e, const std::string&) {
     seen.push_back(e.type());
@@ -87,12 +93,8 @@ TEST_CASE("a closed door: the link's confidence falls, the planner goes round, e
 // (docs/navigation.md gives the measured figures); this checks what always holds: the kidnap
 // is noticed and nothing is touched.
 TEST_CASE("a kidnapped robot notices and touches nothing", "[integration]") {
-  ExperimentOptions o;
-  o.world = "ncarai";
-  o.trip_from = "library_south";
-  o.trip_to = "lounge_south";
+  ExperimentOptions o = ncarai_trip("library_south", "lounge_south", 7);
   o.kidnap_at_s = 100.0;
-  o.seed = 7;
   const ExperimentResult r = host::sim::run_experiment(o);
   const TaskRecord& t = r.tasks.front();
   REQUIRE(t.kidnapped_at_s > 0);
@@ -169,12 +171,8 @@ TEST_CASE("the executive allocates nothing in the tick while it navigates", "[in
 // its first sets', the sweep fails and the robot recognizes where it is instead of confirming
 // a place it has been taken from (before, this arrival was "confirmed" 2.5 m from the place).
 TEST_CASE("a robot carried away during its arrival sweep does not confirm the arrival", "[integration]") {
-  ExperimentOptions o;
-  o.world = "ncarai";
-  o.trip_from = "library_south";
-  o.trip_to = "office_west";
+  ExperimentOptions o = ncarai_trip("library_south", "office_west", 6);
   o.kidnap_at_s = 100.0;  // the arrival sweep at office_west is under way
-  o.seed = 6;
   int moved = 0, lost = 0;
   const ExperimentResult r = host::sim::run_experiment(o, [&](int, const Event& e, const std::string&) {
     if (const auto* f = e.get<controller::core::SweepFailed>())
@@ -194,11 +192,7 @@ TEST_CASE("a robot carried away during its arrival sweep does not confirm the ar
 // Put down at its goal: the start recognition names it, which is not an arrival -- the robot
 // drives to the centre and confirms there with the pose prior.
 TEST_CASE("a trip that starts at its goal approaches the centre and confirms it", "[integration]") {
-  ExperimentOptions o;
-  o.world = "ncarai";
-  o.trip_from = "office_west";
-  o.trip_to = "office_west";
-  o.seed = 3;
+  ExperimentOptions o = ncarai_trip("office_west", "office_west", 3);
   int approaching = 0, recognitions = 0;
   const ExperimentResult r = host::sim::run_experiment(o, [&](int, const Event& e, const std::string&) {
     if (const auto* p = e.get<controller::core::PhaseChanged>())
