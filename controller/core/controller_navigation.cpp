@@ -240,6 +240,10 @@ void Controller::nav_relocalize_result(const recognition::RecognitionResult& r, 
   }
   if (nav_.with_prior && nav_pose_trusted()) return nav_by_odometry();
   if (nav_.with_prior) return nav_recognize(false);  // without the prior: wherever it is
+  // Recognized globally and still not placed: the robot is as at a start it knows nothing
+  // of. Look-alike places are told apart as there -- by a short move, or by driving the first
+  // link from the best candidate and recognizing its arrival -- never by a guess.
+  if (r.status == RecognitionStatus::kAmbiguous && r.candidate_count > 0) return nav_start_result(r, out);
   if (++nav_.attempts > opt_.executive.relocalize_attempts) return nav_finish(NavOutcome::kNotRecognized);
   nav_short_move(NavPhase::kRelocalizing);
 }

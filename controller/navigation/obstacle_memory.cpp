@@ -81,6 +81,31 @@ double ObstacleMemory::nearest(hal::Vec2 q) const {
   return best;
 }
 
+void ObstacleMemory::nearest_split(hal::Vec2 q, double* mapped, double* unmapped) const {
+  double m = 1e9, u = 1e9;
+  for (const ObstaclePoint& p : points_) {
+    const double d = (p.p - q).norm();
+    if (p.mapped) m = std::min(m, d);
+    else u = std::min(u, d);
+  }
+  *mapped = m, *unmapped = u;
+}
+
+void ObstacleMemory::classify(const grid::EvidenceGrid* room) {
+  for (ObstaclePoint& p : points_) {
+    p.mapped = true;
+    if (room == nullptr) continue;
+    // The pose is good to a cell or so: the point's cell or a neighbour not free is the map's.
+    const auto cell = room->world_to_cell(p.p);
+    if (!cell) continue;  // beyond the room's grid: nothing to compare with
+    bool on = false;
+    for (int dy = -1; dy <= 1 && !on; ++dy)
+      for (int dx = -1; dx <= 1 && !on; ++dx)
+        on = room->contains(cell->x + dx, cell->y + dy) && room->state(cell->x + dx, cell->y + dy) != grid::CellState::kFree;
+    p.mapped = on;
+  }
+}
+
 std::uint64_t ObstacleMemory::state_hash() const {
   hal::Fnv1a h;
   hal::WordHash w;

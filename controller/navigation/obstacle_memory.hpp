@@ -13,6 +13,7 @@
 
 #include "controller/base/fixed_vector.hpp"
 #include "controller/base/option_check.hpp"
+#include "controller/grid/evidence_grid.hpp"
 #include "controller/grid/sensor_mask.hpp"
 #include "hal/frames.hpp"
 #include "hal/geometry.hpp"
@@ -36,6 +37,9 @@ struct ObstaclePoint {
   hal::Vec2 p;
   std::uint64_t t_us = 0;
   PointSource source = PointSource::kSonar;
+  // On the room's map (an occupied or unknown cell at the point or next to it), as classify()
+  // last found; false: something the map does not have -- a person, moved furniture.
+  bool mapped = true;
 };
 
 class ObstacleMemory {
@@ -59,6 +63,10 @@ class ObstacleMemory {
   const ObstaclePoint& operator[](int i) const { return points_[static_cast<std::size_t>(i)]; }
   // Distance from q to the nearest point (a large value when none).
   double nearest(hal::Vec2 q) const;
+  // The same, separately for the points on the room's map and for the others.
+  void nearest_split(hal::Vec2 q, double* mapped, double* unmapped) const;
+  // Marks each point on `room` or not (the points are in its frame; null: every point mapped).
+  void classify(const grid::EvidenceGrid* room);
   std::uint64_t state_hash() const;
 
  private:

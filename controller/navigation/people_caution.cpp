@@ -11,13 +11,14 @@ void check(const PeopleOptions& o, const base::OptionCheck& c) {
   c.range("stop_m", o.stop_m, 0.0, o.ahead_m);
   c.range("wait_s", o.wait_s, 0.0, 600.0);
   c.range("min_points", o.min_points, 1, 100);
+  c.range("hold_line", o.hold_line, 0.0, 2.0);
+  c.range("hold_probe_m", o.hold_probe_m, 0.05, 3.0);
 }
 
 PeopleCaution::PeopleCaution(const PeopleOptions& options)
     : opt_(base::validate(options, "navigation option people")) {}
 
 double PeopleCaution::nearest_unmapped(const DriveContext& ctx) const {
-  const grid::EvidenceGrid& g = *ctx.room_grid;
   const ObstacleMemory& mem = *ctx.obstacles;
   int n = 0;
   double best = 1e9;
@@ -26,16 +27,7 @@ double PeopleCaution::nearest_unmapped(const DriveContext& ctx) const {
     const double r = d.norm();
     if (r > ctx.radius_m + opt_.ahead_m) continue;
     if (std::abs(hal::wrap_angle(std::atan2(d.y, d.x) - ctx.pose.theta)) > opt_.half_angle_rad) continue;
-    // Mapped: an occupied cell at the point or next to it (the pose is good to a cell or so).
-    const auto cell = g.world_to_cell(mem[i].p);
-    if (!cell) continue;
-    bool mapped = false;
-    for (int dy = -1; dy <= 1 && !mapped; ++dy)
-      for (int dx = -1; dx <= 1 && !mapped; ++dx)
-        if (g.contains(cell->x + dx, cell->y + dy) &&
-            g.state(cell->x + dx, cell->y + dy) != grid::CellState::kFree)
-          mapped = true;
-    if (mapped) continue;
+    if (mem[i].mapped) continue;  // the room's walls and furniture (classified by the driver)
     ++n;
     best = std::min(best, r - ctx.radius_m);
   }
@@ -52,10 +44,23 @@ bool PeopleCaution::vote(const DriveContext& ctx, const CandidateSet& cs, Votes*
   if (since_us_ == 0) since_us_ = std::max<std::uint64_t>(ctx.now_us, 1);
   if (static_cast<double>(ctx.now_us - since_us_) * 1e-6 > opt_.wait_s) return false;
   const double vmax = cs.options().max_speed_mps;
+  // Holding the link's line: its side offset now and after each arc's first hold_probe_m.
+  const hal::Vec2 line = ctx.goal - ctx.from;
+  const double len = line.norm();
+  const auto offset = [&](hal::Vec2 p) {
+    if (len < 1e-6) return 0.0;
+    const hal::Vec2 r = p - ctx.from;
+    return std::abs(line.x * r.y - line.y * r.x) / len;
+  };
+  const double off0 = offset(ctx.pose.translation());
   for (int i = 0; i < cs.size(); ++i) {
     const DriveCandidate& c = cs[i];
     double v = 0.0;
-    if (c.kind == CandidateKind::kArc) v = d < opt_.stop_m ? -1.0 : 1.0 - 2.5 * c.speed_mps / vmax;
+    if (c.kind == CandidateKind::kArc) {
+      v = d < opt_.stop_m ? -1.0 : 1.0 - 2.5 * c.speed_mps / vmax;
+      const double off1 = offset(along(ctx.pose, c, opt_.hold_probe_m, vmax).translation());
+      v += opt_.hold_line * std::clamp((off0 - off1) / (0.5 * opt_.hold_probe_m), -1.0, 1.0);
+    }
     if (c.kind == CandidateKind::kStop) v = d < opt_.stop_m ? 1.0 : 0.0;
     (*votes)[static_cast<std::size_t>(i)] = std::clamp(v, -1.0, 1.0);
   }

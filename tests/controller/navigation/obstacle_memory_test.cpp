@@ -2,6 +2,8 @@
 // source each change it (replay compares the hash every tick).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "controller/navigation/obstacle_memory.hpp"
 #include "hal/io/robot_config_file.hpp"
 
@@ -30,4 +32,31 @@ TEST_CASE("the obstacle memory's state hash sees every point's position, time an
   CHECK(hash_with({{0.75, -1.49}, 300, PointSource::kIr}) != base);
   CHECK(hash_with({{0.75, -1.5}, 301, PointSource::kIr}) != base);
   CHECK(hash_with({{0.75, -1.5}, 300, PointSource::kLaser}) != base);
+}
+
+TEST_CASE("the obstacle memory tells the room map's points from the others", "[unit]") {
+  // A room grid all free but for an occupied wall cell at (1.0, 0.0): a point there (or a cell
+  // off, the pose being good to a cell) is the map's; a point in the free middle is not; with
+  // no grid every point counts as mapped.
+  controller::grid::EvidenceGrid room;
+  for (int y = 0; y < room.height(); ++y)
+    for (int x = 0; x < room.width(); ++x) room.set_log_odds(x, y, -50);
+  const auto wall = room.world_to_cell({1.0, 0.0});
+  REQUIRE(wall);
+  room.set_log_odds(wall->x, wall->y, 100);
+  ObstacleMemory m({}, hal::io::default_robot_config());
+  m.add_point({{1.0, 0.0}, 0, PointSource::kLaser});
+  m.add_point({{1.0 + room.resolution(), 0.0}, 0, PointSource::kLaser});
+  m.add_point({{-0.5, 0.6}, 0, PointSource::kSonar});
+  m.classify(&room);
+  CHECK(m[0].mapped);
+  CHECK(m[1].mapped);
+  CHECK_FALSE(m[2].mapped);
+  double mapped = 0.0, unmapped = 0.0;
+  m.nearest_split({0.0, 0.0}, &mapped, &unmapped);
+  CHECK(mapped == Approx(1.0));
+  CHECK(unmapped == Approx(std::hypot(0.5, 0.6)));
+  CHECK(m.nearest({0.0, 0.0}) == Approx(std::hypot(0.5, 0.6)));
+  m.classify(nullptr);
+  for (int i = 0; i < m.size(); ++i) CHECK(m[i].mapped);
 }
