@@ -41,20 +41,28 @@ double median_of(const ExperimentResult& r, double TaskRecord::*field) {
   return host::summarize(v).median;
 }
 
-int false_arrivals(const ExperimentResult& r) {
+template <typename F>
+int count_if(const ExperimentResult& r, F pred) {
   int n = 0;
-  for (const TaskRecord& k : r.tasks) n += k.outcome == host::sim::kFalseArrival ? 1 : 0;
+  for (const TaskRecord& k : r.tasks) n += pred(k) ? 1 : 0;
   return n;
 }
+int count_of(const ExperimentResult& r, bool TaskRecord::*field) {
+  return count_if(r, [&](const TaskRecord& k) { return k.*field; });
+}
 
-std::string yes(bool b) { return b ? "yes" : "no"; }
+int false_arrivals(const ExperimentResult& r) {
+  return count_if(r, [](const TaskRecord& k) { return k.outcome == host::sim::kFalseArrival; });
+}
+
 std::string num(double v, int d) { return v < 0 ? "-" : fixed(v, d); }
 
 void print_tasks(const ExperimentResult& r) {
   host::Table t({"#", "from", "to", "start", "start err in/deg", "outcome", "arrival err in/deg", "offset in",
                  "links", "fail", "plans", "path m", "ratio", "sim s", "contacts"});
   for (const TaskRecord& k : r.tasks)
-    t.row({std::to_string(k.index + 1), k.from, k.to, yes(k.start_recognized),
+    t.row({std::to_string(k.index + 1), k.from, k.to,
+           k.start_recognized ? "yes" : k.start_identified() ? "by " + k.start_identified_by : "no",
            num(k.start_err_in, 1) + " / " + num(k.start_err_deg, 1), k.outcome,
            num(k.arrival_err_in, 1) + " / " + num(k.arrival_err_deg, 1), num(k.arrival_offset_in, 1),
            std::to_string(k.links), std::to_string(k.failures), std::to_string(k.replans), fixed(k.path_m, 1),
@@ -63,9 +71,10 @@ void print_tasks(const ExperimentResult& r) {
 }
 
 void print_summary(const ExperimentArgs& a, const ExperimentResult& r) {
-  int started = 0, kidnapped = 0, noticed = 0, recovered = 0;
+  int started = 0, identified = 0, kidnapped = 0, noticed = 0, recovered = 0;
   for (const TaskRecord& k : r.tasks) {
     started += k.start_recognized ? 1 : 0;
+    identified += k.start_identified() ? 1 : 0;
     if (k.kidnapped_at_s >= 0) {
       ++kidnapped;
       noticed += k.noticed_after_s >= 0 && k.noticed_after_s <= 30.0 ? 1 : 0;
@@ -75,7 +84,9 @@ void print_summary(const ExperimentArgs& a, const ExperimentResult& r) {
   const int n = static_cast<int>(r.tasks.size());
   host::Table t({"figure", "this run", "paper (section 3)"});
   t.row({"tasks succeeded", std::to_string(r.succeeded()) + " / " + std::to_string(n), "15 / 15 in each lab"});
-  t.row({"start place recognized", std::to_string(started) + " / " + std::to_string(n), "every time"});
+  t.row({"start place recognized by the first answer", std::to_string(started) + " / " + std::to_string(n), "every time"});
+  t.row({"start place told, at once or by a short move or the first arrival (look-alikes)",
+         std::to_string(identified) + " / " + std::to_string(n), "-"});
   t.row({"recognition error at the start, median in / deg",
          fixed(median_of(r, &TaskRecord::start_err_in), 1) + " / " + fixed(median_of(r, &TaskRecord::start_err_deg), 1),
          "3 in / 2 deg"});
@@ -101,7 +112,8 @@ toml::table task_json(const TaskRecord& k) {
   toml::array visited;
   for (const std::string& v : k.visited) visited.push_back(v);
   return toml::table{{"from", k.from}, {"to", k.to}, {"outcome", k.outcome}, {"succeeded", k.succeeded},
-                     {"start_recognized", k.start_recognized}, {"start_err_in", k.start_err_in},
+                     {"start_recognized", k.start_recognized}, {"start_identified", k.start_identified()},
+                     {"start_identified_by", k.start_identified_by}, {"start_err_in", k.start_err_in},
                      {"start_err_deg", k.start_err_deg}, {"arrival_err_in", k.arrival_err_in},
                      {"arrival_err_deg", k.arrival_err_deg}, {"arrival_offset_in", k.arrival_offset_in},
                      {"links", k.links}, {"failures", k.failures}, {"replans", k.replans}, {"path_m", k.path_m},
@@ -120,6 +132,8 @@ void write_json(const ExperimentArgs& a, const ExperimentResult& r) {
   toml::table j{{"world", r.world}, {"seed", static_cast<std::int64_t>(a.o.seed)},
                 {"tasks", static_cast<std::int64_t>(r.tasks.size())}, {"succeeded", r.succeeded()},
                 {"collisions", r.collisions()}, {"false_arrivals", false_arrivals(r)},
+                {"start_recognized", count_of(r, &TaskRecord::start_recognized)},
+                {"start_identified", count_if(r, [](const TaskRecord& k) { return k.start_identified(); })},
                 {"recognition_err_in_median", median_of(r, &TaskRecord::start_err_in)},
                 {"arrival_err_in_median", median_of(r, &TaskRecord::arrival_err_in)},
                 {"path_ratio_median", median_of(r, &TaskRecord::path_ratio)}, {"per_task", per_task},
@@ -139,13 +153,13 @@ void write_csv(const std::string& path, const ExperimentResult& r) {
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "task,from,to,outcome,start_recognized,start_err_in,start_err_deg,arrival_err_in,arrival_err_deg,"
        "arrival_offset_in,links,failures,replans,path_m,shortest_m,path_ratio,sim_s,collisions,kidnapped_at_s,"
-       "noticed_after_s\n";
+       "noticed_after_s,start_identified_by\n";
   for (const TaskRecord& k : r.tasks)
     f << k.index + 1 << ',' << k.from << ',' << k.to << ',' << k.outcome << ',' << (k.start_recognized ? 1 : 0) << ','
       << k.start_err_in << ',' << k.start_err_deg << ',' << k.arrival_err_in << ',' << k.arrival_err_deg << ','
       << k.arrival_offset_in << ',' << k.links << ',' << k.failures << ',' << k.replans << ',' << k.path_m << ','
       << k.shortest_m << ',' << k.path_ratio << ',' << k.sim_s << ',' << k.collisions << ',' << k.kidnapped_at_s
-      << ',' << k.noticed_after_s << '\n';
+      << ',' << k.noticed_after_s << ',' << k.start_identified_by << '\n';
   std::cout << "wrote " << path << '\n';
 }
 

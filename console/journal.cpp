@@ -129,6 +129,7 @@ struct Describe {
     std::string text = "localized at " + place_name(map, m.place) + (m.global ? " (global)" : " (with the pose prior)");
     if (m.resolved) text += ", resolved by a short move";
     if (m.hypothesis) text += ", a hypothesis among look-alikes";
+    if (m.start.valid()) text += ", so the start was " + place_name(map, m.start);
     if (m.by_odometry) text = "nearest place " + place_name(map, m.place) + " by the registered pose";
     return text;
   }

@@ -169,16 +169,23 @@ class Controller {
   void nav_confirm_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   void nav_relocalize_result(const recognition::RecognitionResult& r, hal::CommandFrame& out);
   using Candidates = std::array<recognition::Candidate, recognition::kMaxCandidates>;
+  using Origins = std::array<PlaceId, recognition::kMaxCandidates>;
   // The candidates of r consistent with one of the kept ones (NavState::candidates) moved by
   // `motion`, the robot's travel since in its own frame: within reach_m and 0.3 rad of where it
   // predicts the robot, compared in the kept one's room (other rooms through the rooms'
-  // transforms when across_rooms, else not at all). Their count.
-  int nav_consistent(const recognition::RecognitionResult& r, const hal::Pose2& motion, double reach_m,
-                     bool across_rooms, Candidates& out) const;
+  // transforms when across_rooms, else not at all). Their count; with `origins`, each one's
+  // start place (NavState::origins of the kept ones it agrees with; invalid when they differ).
+  int nav_consistent(const recognition::Candidate* candidates, int count, const hal::Pose2& motion, double reach_m,
+                     bool across_rooms, Candidates& out, Origins* origins = nullptr) const;
   bool nav_resolve(const recognition::RecognitionResult& r, recognition::Candidate* found) const;
   // The arrival candidates consistent with a start candidate moved by the travel since.
-  int nav_resolve_hypothesis(const recognition::RecognitionResult& r, Candidates& consistent) const;
-  void nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best);
+  int nav_resolve_hypothesis(const recognition::Candidate* candidates, int count, Candidates& consistent,
+                             Origins* origins = nullptr) const;
+  // The start place a recognized arrival settles: that of the one start candidate (or several
+  // of one start place) its pose is consistent with; invalid otherwise.
+  PlaceId nav_settled_start(const recognition::RecognitionResult& r) const;
+  void nav_keep_candidates(const recognition::Candidate* candidates, int count, const Origins* origins = nullptr);
+  void nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best, const Origins* origins = nullptr);
   void nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in_room, hal::CommandFrame& out, bool global,
                  bool resolved);
   void nav_plan();

@@ -126,16 +126,23 @@ void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in
   if (room_changed) emit(nav_.command_id, Severity::kInfo, RoomChanged{room});
   nav_.current = place;
   nav_.rejections_in_row = 0;
-  emit(nav_.command_id, Severity::kInfo, Localized{place, global, resolved, nav_.hypothesis});
+  Localized l;
+  l.place = place, l.global = global, l.resolved = resolved, l.hypothesis = nav_.hypothesis;
+  l.start = nav_.settles_start;
+  nav_.settles_start = PlaceId{};
+  emit(nav_.command_id, Severity::kInfo, l);
 }
 
 void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
   if (recognized(r)) {
+    // After a short move the start is the place recognized from a step away.
+    if (nav_.candidate_count > 0) nav_.settles_start = r.place;
     nav_adopt(r.place, r.room, r.pose_in_room, out, true, nav_.candidate_count > 0);
     return nav_plan();
   }
   recognition::Candidate found;
   if (r.status == RecognitionStatus::kAmbiguous && nav_resolve(r, &found)) {
+    nav_.settles_start = found.place;
     nav_adopt(found.place, found.room, found.pose_in_room, out, true, true);
     return nav_plan();
   }
@@ -151,8 +158,7 @@ void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::
     return nav_plan();
   }
   // Never a guess: move a little and look again, keeping the candidates for the next answer.
-  nav_.candidate_count = r.status == RecognitionStatus::kAmbiguous ? r.candidate_count : 0;
-  for (int i = 0; i < nav_.candidate_count; ++i) nav_.candidates[static_cast<std::size_t>(i)] = r.candidates[static_cast<std::size_t>(i)];
+  nav_keep_candidates(r.candidates.data(), r.status == RecognitionStatus::kAmbiguous ? r.candidate_count : 0);
   nav_.candidates_at = sweep_frame_;
   nav_short_move(NavPhase::kRecognizingStart);
 }
@@ -176,12 +182,16 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     // The start was a hypothesis: a recognized arrival settles it; the link learns nothing.
     nav_.hypothesis = false;
     Candidates consistent{};
-    const int n = !recognized(r) && r.status == RecognitionStatus::kAmbiguous ? nav_resolve_hypothesis(r, consistent) : 0;
+    Origins origins{};
+    const int n = !recognized(r) && r.status == RecognitionStatus::kAmbiguous
+                      ? nav_resolve_hypothesis(r.candidates.data(), r.candidate_count, consistent, &origins)
+                      : 0;
     if (n == 1) {
       // One arrival candidate agrees with where one start candidate and the travel since put
       // the robot: both are settled.
       const recognition::Candidate found = consistent[0];
       nav_.candidate_count = 0;
+      nav_.settles_start = origins[0];
       if (found.place != nav_.target) nav_link_failed(LinkFailure::kWrongPlace, false);
       nav_adopt(found.place, found.room, found.pose_in_room, out, true, true);
       if (found.place == nav_.target) ++nav_.links_done;
@@ -199,13 +209,16 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
         nav_.candidate_count = 0;
         return nav_finish(NavOutcome::kNotRecognized);
       }
-      nav_hypothesis_from(consistent.data(), n, best);
+      nav_hypothesis_from(consistent.data(), n, best, &origins);
       nav_adopt(b.place, b.room, b.pose_in_room, out, true, false);
       return nav_plan();
     }
+    // A recognized arrival settles the start it is consistent with.
+    const PlaceId start = recognized(r) ? nav_settled_start(r) : PlaceId{};
     nav_.candidate_count = 0;
     if (recognized(r) && r.place != nav_.target) {
       nav_link_failed(LinkFailure::kWrongPlace, false);
+      nav_.settles_start = start;
       nav_adopt(r.place, r.room, r.pose_in_room, out, true, true);
       return nav_plan();
     }
@@ -213,6 +226,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
       nav_link_failed(LinkFailure::kNotConfirmed, false);
       return nav_lost(LostReason::kDisagreement);
     }
+    nav_.settles_start = start;  // the hypothesis was right: its arrival, below
   }
   if (recognized(r) && r.place == nav_.target && nav_agrees_with_odometry(r)) {
     const int n = network_.record(map_, nav_.link, true, snap_.timestamp_us, changes_.data(),
@@ -334,6 +348,7 @@ void Controller::nav_lost(LostReason why) {
   nav_.registered = false;  // odometry means nothing until a registration is accepted again
   nav_.hypothesis = false;
   nav_.candidate_count = 0;
+  nav_.settles_start = PlaceId{};
   nav_.current = PlaceId{};
   nav_.attempts = 0;
   nav_phase(NavPhase::kRelocalizing);
@@ -445,6 +460,7 @@ void Controller::nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& 
 
 void Controller::nav_finish(NavOutcome outcome) {
   snap_.drive = {};
+  nav_.settles_start = PlaceId{};
   emit(nav_.command_id, outcome == NavOutcome::kArrived ? Severity::kInfo : Severity::kWarning,
        NavigationFinished{nav_.goal, outcome, nav_.links_done, nav_.failures, nav_.replans});
   nav_.awaiting = false;

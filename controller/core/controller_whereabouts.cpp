@@ -47,18 +47,20 @@ void Controller::nav_by_odometry() {
   }
   if (!best.valid()) return nav_recognize(false);
   nav_.current = best;
-  Localized l{best, false, false, false};
-  l.by_odometry = true;
+  Localized l;
+  l.place = best, l.global = false, l.by_odometry = true;
   emit(nav_.command_id, Severity::kInfo, l);
   nav_plan();
 }
 
-int Controller::nav_consistent(const recognition::RecognitionResult& r, const hal::Pose2& motion, double reach_m,
-                               bool across_rooms, Candidates& out) const {
+int Controller::nav_consistent(const recognition::Candidate* candidates, int count, const hal::Pose2& motion,
+                               double reach_m, bool across_rooms, Candidates& out, Origins* origins) const {
   // Each kept candidate, moved by the robot's travel since, predicts where the robot is now.
   int n = 0;
-  for (int j = 0; j < r.candidate_count; ++j) {
-    const recognition::Candidate& c = r.candidates[static_cast<std::size_t>(j)];
+  for (int j = 0; j < count; ++j) {
+    const recognition::Candidate& c = candidates[j];
+    bool agrees = false;
+    PlaceId origin;
     for (int i = 0; i < nav_.candidate_count; ++i) {
       const recognition::Candidate& e = nav_.candidates[static_cast<std::size_t>(i)];
       hal::Pose2 seen = c.pose_in_room;
@@ -72,10 +74,15 @@ int Controller::nav_consistent(const recognition::RecognitionResult& r, const ha
       const hal::Pose2 predicted = e.pose_in_room * motion;
       if ((predicted.translation() - seen.translation()).norm() < reach_m &&
           std::abs(hal::wrap_angle(predicted.theta - seen.theta)) < kReachRad) {
-        out[static_cast<std::size_t>(n++)] = c;
-        break;
+        // Kept candidates of different start places that both predict it: no one start.
+        const PlaceId o = nav_.origins[static_cast<std::size_t>(i)];
+        origin = !agrees || origin == o ? o : PlaceId{};
+        agrees = true;
       }
     }
+    if (!agrees) continue;
+    if (origins) (*origins)[static_cast<std::size_t>(n)] = origin;
+    out[static_cast<std::size_t>(n++)] = c;
   }
   return n;
 }
@@ -85,27 +92,46 @@ bool Controller::nav_resolve(const recognition::RecognitionResult& r, recognitio
   // only): exactly one new candidate consistent with some prediction settles it.
   if (nav_.candidate_count == 0) return false;
   Candidates consistent{};
-  if (nav_consistent(r, nav_.candidates_at.inverse() * sweep_frame_, 0.4, false, consistent) != 1) return false;
+  if (nav_consistent(r.candidates.data(), r.candidate_count, nav_.candidates_at.inverse() * sweep_frame_, 0.4, false,
+                     consistent) != 1)
+    return false;
   *found = consistent[0];
   return true;
 }
 
-int Controller::nav_resolve_hypothesis(const recognition::RecognitionResult& r, Candidates& consistent) const {
+int Controller::nav_resolve_hypothesis(const recognition::Candidate* candidates, int count, Candidates& consistent,
+                                       Origins* origins) const {
   // The arrival sweep's pose as the hypothesis has it (odometry is in the active room's frame),
   // in the hypothesis' room; the travel since the start sweep is hypothesis^-1 * that.
   if (nav_.candidate_count == 0) return 0;
   const auto to_hypothesis = map_.transform_between(snap_.active_room, nav_.hypothesis_room);
   if (!to_hypothesis) return 0;
   const hal::Pose2 motion = nav_.hypothesis_pose.inverse() * (*to_hypothesis * sweep_frame_);
-  return nav_consistent(r, motion, 3.0 * opt_.executive.prior_sigma_m, true, consistent);
+  return nav_consistent(candidates, count, motion, 3.0 * opt_.executive.prior_sigma_m, true, consistent, origins);
 }
 
-void Controller::nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best) {
+PlaceId Controller::nav_settled_start(const recognition::RecognitionResult& r) const {
+  recognition::Candidate arrival;
+  arrival.place = r.place, arrival.room = r.room, arrival.pose_in_room = r.pose_in_room;
+  Candidates consistent{};
+  Origins origins{};
+  return nav_resolve_hypothesis(&arrival, 1, consistent, &origins) == 1 ? origins[0] : PlaceId{};
+}
+
+void Controller::nav_keep_candidates(const recognition::Candidate* candidates, int count, const Origins* origins) {
+  nav_.candidate_count = count;
+  for (int i = 0; i < count; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    nav_.candidates[k] = candidates[i];
+    nav_.origins[k] = origins ? (*origins)[k] : candidates[i].place;
+  }
+}
+
+void Controller::nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best, const Origins* origins) {
   nav_.hypothesis = true;
   nav_.hypothesis_room = candidates[best].room;
   nav_.hypothesis_pose = candidates[best].pose_in_room;
-  nav_.candidate_count = count;
-  for (int i = 0; i < count; ++i) nav_.candidates[static_cast<std::size_t>(i)] = candidates[i];
+  nav_keep_candidates(candidates, count, origins);
 }
 
 }  // namespace magellan::controller::core

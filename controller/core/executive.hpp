@@ -120,6 +120,11 @@ struct NavState {
   // ambiguous arrival with exactly one candidate consistent with one of them settles both.
   RoomId hypothesis_room;
   hal::Pose2 hypothesis_pose;
+  // The start place each kept candidate stands for (itself at the start; through a chain of
+  // look-alike arrivals, the start candidate it descends from), and the start place the
+  // answer being adopted settles (reported with Localized, then cleared).
+  std::array<PlaceId, recognition::kMaxCandidates> origins{};
+  PlaceId settles_start;
 };
 
 }  // namespace magellan::controller::core

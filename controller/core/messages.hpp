@@ -313,6 +313,10 @@ struct Localized {
   // moments ago, which a re-localization's sweep away from any place contradicted
   // (ExecutiveOptions::trust_travel_m).
   bool by_odometry = false;
+  // The start place of the navigation this settles, when the start was not recognized at once:
+  // after a short move, or a hypothesis' arrival consistent with one start candidate (invalid:
+  // none settled here).
+  PlaceId start;
 };
 // A route from `from` to the goal: route.links in order, with its cost.
 struct RoutePlanned {

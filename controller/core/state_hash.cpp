@@ -129,6 +129,7 @@ std::uint64_t Controller::state_hash() const {
     h.add(c.place.value);
     h.add(c.room.value);
     h.add(c.pose_in_room);
+    h.add(nav_.origins[static_cast<std::size_t>(i)].value);
   }
   h.add(nav_.candidates_at);
   h.add(recognition_finished_);

@@ -61,7 +61,8 @@ std::string describe(const Event& e, const core::Controller& ctl) {
   } else if (const auto* m = e.get<core::Localized>()) {
     if (m->by_odometry) s << "nearest place " << name_of(ctl, m->place) << " by the registered pose";
     else s << "localized at " << name_of(ctl, m->place) << (m->global ? " (global)" : " (with pose prior)")
-      << (m->resolved ? ", ambiguity resolved" : "") << (m->hypothesis ? ", a hypothesis among look-alikes" : "");
+      << (m->resolved ? ", ambiguity resolved" : "") << (m->hypothesis ? ", a hypothesis among look-alikes" : "")
+      << (m->start.valid() ? ", so the start was " + name_of(ctl, m->start) : std::string());
   } else if (const auto* m = e.get<core::RoutePlanned>()) {
     s << (m->replans == 0 ? "plan: " : "re-plan: ") << name_of(ctl, m->from);
     for (int i = 0; i < m->route.count; ++i) {
@@ -242,6 +243,8 @@ struct TaskWatch {
   TaskRecord& t;
   Run& r;
   bool first_recognition = true;
+  bool start_decided = false;  // the start was told (rightly or not), or never will be
+  bool driven = false;         // a link was started in this task
   bool finished = false;
   std::uint64_t kidnap_us = 0;
 
@@ -260,12 +263,21 @@ struct TaskWatch {
       if (first_recognition) {
         first_recognition = false;
         t.start_recognized = std::string(m->place_name.view()) == t.from;
+        start_decided = true;
+        if (t.start_recognized) t.start_identified_by = "recognized";
         t.start_err_in = err_in, t.start_err_deg = err_deg;
       }
       t.arrival_err_in = err_in, t.arrival_err_deg = err_deg;
     } else if (const auto* m = e.get<core::Localized>()) {
       t.visited.push_back(name_of(r.ctl, m->place));
+      // A start the first answer left open, settled later (not after a kidnap: that start is
+      // where the robot was carried to).
+      if (!start_decided && kidnap_us == 0 && m->start.valid()) {
+        start_decided = true;
+        if (name_of(r.ctl, m->start) == t.from) t.start_identified_by = driven ? "arrival" : "short move";
+      }
     } else if (const auto* m = e.get<core::LinkStarted>()) {
+      driven = true;
       if (r.is_blocked(m->link)) t.used_blocked = true;
     } else if (const auto* m = e.get<core::LinkTraversed>()) {
       if (!m->success && r.is_blocked(m->link)) ++t.blocked_failures;

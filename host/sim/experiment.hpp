@@ -47,6 +47,11 @@ struct TaskRecord {
   bool succeeded = false;            // arrived, confirmed, and truly within the goal place's
                                      // recognition window (else outcome "false arrival")
   bool start_recognized = false;     // the first recognition named the start place
+  // The start place told, at once or with context: "recognized" (the first recognition),
+  // "short move" (recognized a step away), "arrival" (the start was a hypothesis among
+  // look-alikes that its first arrival settled); empty: never, or told wrongly.
+  std::string start_identified_by;
+  bool start_identified() const { return !start_identified_by.empty(); }
   double start_err_in = -1.0, start_err_deg = -1.0;  // its pose against the truth
   double arrival_err_in = -1.0, arrival_err_deg = -1.0;  // final pose estimate against truth
   double arrival_offset_in = -1.0;   // true distance from the goal place's centre at the end

@@ -111,17 +111,25 @@ TEST_CASE("an ambiguous arrival after a hypothesis start is settled by the start
   o.layout = "rearranged";
   o.task_limit = 6;  // the sixth starts at a hallway look-alike and goes into the lab
   o.seed = 3;
-  int hypotheses = 0, settled = 0;
+  int hypotheses = 0, settled = 0, starts = 0;
   bool after_hypothesis = false;
+  controller::base::PlaceId start;
   const ExperimentResult r = host::sim::run_experiment(o, [&](int task, const Event& e, const std::string&) {
     const auto* l = e.get<controller::core::Localized>();
     if (task != 5 || !l) return;  // tasks count from 0
+    if (l->start.valid()) ++starts, start = l->start;
     if (l->hypothesis) ++hypotheses, after_hypothesis = true;
     else if (after_hypothesis && l->resolved) ++settled, after_hypothesis = false;
   });
   REQUIRE(r.tasks.size() == 6);
   CHECK(hypotheses == 1);
   CHECK(settled == 1);
+  // The settled arrival tells where the trip started: the harness counts the start as told
+  // by the arrival, not as recognized by the first answer.
+  CHECK(starts == 1);
+  CHECK(start.valid());
+  CHECK_FALSE(r.tasks.back().start_recognized);
+  CHECK(r.tasks.back().start_identified_by == "arrival");
   CHECK(r.tasks.back().succeeded);
   CHECK(r.tasks.back().failures == 0);
 }
