@@ -237,7 +237,14 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     nav_learn(n);
     ++nav_.links_done;
     nav_adopt(r.place, r.room, r.pose_in_room, out, !nav_.with_prior, r.resolved_by_prior);
-    if (nav_.current == nav_.goal) return nav_finish(NavOutcome::kArrived);
+    if (nav_.current == nav_.goal) {
+      // Odometry halted the robot at the goal, but the answer puts it beyond the goal's search
+      // window from the centre (odometry was off by as much): not an arrival yet -- to the
+      // centre by the answer's pose, and confirm there (Stanford seed 9 "arrived" 0.88 m from
+      // lab_east, which its answer said).
+      if (r.pose_in_place.translation().norm() > opt_.recognition_window_m()) return nav_approach();
+      return nav_finish(NavOutcome::kArrived);
+    }
     ++nav_.route_index;
     if (nav_.route_index >= nav_.route.count) return nav_plan();
     return nav_start_link();

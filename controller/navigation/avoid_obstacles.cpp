@@ -10,7 +10,6 @@ void check(const AvoidOptions& o, const base::OptionCheck& c) {
   c.range("step_m", o.step_m, 0.01, 0.5);
   c.range("safety_m", o.safety_m, 0.0, 0.5);
   c.range("comfort_m", o.comfort_m, o.safety_m + 0.01, 3.0);
-  c.range("unmapped_comfort_m", o.unmapped_comfort_m, o.safety_m + 0.01, 3.0);
   c.range("decel_mps2", o.decel_mps2, 0.05, 5.0);
   c.range("reaction_s", o.reaction_s, 0.0, 2.0);
 }
@@ -27,29 +26,22 @@ void AvoidObstacles::vote(const DriveContext& ctx, const CandidateSet& cs, Votes
                           Clearances* cl) const {
   const ObstacleMemory& mem = *ctx.obstacles;
   const double vmax = cs.options().max_speed_mps;
-  double here_mapped = 0.0, here_unmapped = 0.0;
-  mem.nearest_split(ctx.pose.translation(), &here_mapped, &here_unmapped);
-  const double here = std::min(here_mapped, here_unmapped) - ctx.radius_m;
+  const double here = mem.nearest(ctx.pose.translation()) - ctx.radius_m;
   for (int i = 0; i < cs.size(); ++i) {
     const DriveCandidate& c = cs[i];
     double free = opt_.horizon_m, gap = here;
-    double gap_mapped = here_mapped - ctx.radius_m, gap_unmapped = here_unmapped - ctx.radius_m;
     if (c.kind == CandidateKind::kArc || c.kind == CandidateKind::kBack) {
       const double horizon = c.kind == CandidateKind::kBack ? 0.4 : opt_.horizon_m;
       free = horizon;
       // True where the path stops; the gap is kept otherwise. A path starting next to
       // something may move away from it: only getting closer counts.
       const auto stops_at = [&](double s) {
-        double gm = 0.0, gu = 0.0;
-        mem.nearest_split(along(ctx.pose, c, s, vmax).translation(), &gm, &gu);
-        gm -= ctx.radius_m, gu -= ctx.radius_m;
-        const double g = std::min(gm, gu);
+        const double g = mem.nearest(along(ctx.pose, c, s, vmax).translation()) - ctx.radius_m;
         if (g < opt_.safety_m && g < here + 1e-3) {
           free = std::max(0.0, s - opt_.step_m);
           return true;
         }
         gap = std::min(gap, g);
-        gap_mapped = std::min(gap_mapped, gm), gap_unmapped = std::min(gap_unmapped, gu);
         return false;
       };
       // Every step, and within the first at a fifth and at half of it: next to something, the
@@ -62,9 +54,7 @@ void AvoidObstacles::vote(const DriveContext& ctx, const CandidateSet& cs, Votes
     cl->gap_m[k] = gap;
     const bool moves = c.kind == CandidateKind::kArc || c.kind == CandidateKind::kBack;
     (*vetoes)[k] = moves && free < stop_distance(c.speed_mps) + opt_.step_m;
-    const double room =
-        std::min(std::clamp((gap_mapped - opt_.safety_m) / (opt_.comfort_m - opt_.safety_m), 0.0, 1.0),
-                 std::clamp((gap_unmapped - opt_.safety_m) / (opt_.unmapped_comfort_m - opt_.safety_m), 0.0, 1.0));
+    const double room = std::clamp((gap - opt_.safety_m) / (opt_.comfort_m - opt_.safety_m), 0.0, 1.0);
     (*votes)[k] = moves ? std::clamp(free / opt_.horizon_m, 0.0, 1.0) + room - 1.0 : 0.0;
   }
 }

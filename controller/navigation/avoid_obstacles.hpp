@@ -14,10 +14,6 @@ struct AvoidOptions {
   double step_m = 0.1;           // between checked points along it
   double safety_m = 0.05;        // gap kept between the body and an obstacle point
   double comfort_m = 0.45;       // gap above which more room earns no more vote
-  // The same for points not on the room's map (people, moved furniture): a robot that swerves
-  // for comfort from someone walking past steps into the next walker's lane. The safety gap
-  // and the slowing near them hold as for everything.
-  double unmapped_comfort_m = 0.15;
   double decel_mps2 = 0.5;       // braking the stop distance assumes (under the base's limit)
   double reaction_s = 0.3;       // a period of latency and the acceleration ramp
 };

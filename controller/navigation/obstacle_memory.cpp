@@ -81,16 +81,6 @@ double ObstacleMemory::nearest(hal::Vec2 q) const {
   return best;
 }
 
-void ObstacleMemory::nearest_split(hal::Vec2 q, double* mapped, double* unmapped) const {
-  double m = 1e9, u = 1e9;
-  for (const ObstaclePoint& p : points_) {
-    const double d = (p.p - q).norm();
-    if (p.mapped) m = std::min(m, d);
-    else u = std::min(u, d);
-  }
-  *mapped = m, *unmapped = u;
-}
-
 void ObstacleMemory::classify(const grid::EvidenceGrid* room) {
   for (ObstaclePoint& p : points_) {
     p.mapped = true;

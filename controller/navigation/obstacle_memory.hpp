@@ -63,8 +63,6 @@ class ObstacleMemory {
   const ObstaclePoint& operator[](int i) const { return points_[static_cast<std::size_t>(i)]; }
   // Distance from q to the nearest point (a large value when none).
   double nearest(hal::Vec2 q) const;
-  // The same, separately for the points on the room's map and for the others.
-  void nearest_split(hal::Vec2 q, double* mapped, double* unmapped) const;
   // Marks each point on `room` or not (the points are in its frame; null: every point mapped).
   void classify(const grid::EvidenceGrid* room);
   std::uint64_t state_hash() const;

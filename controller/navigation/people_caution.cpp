@@ -11,8 +11,6 @@ void check(const PeopleOptions& o, const base::OptionCheck& c) {
   c.range("stop_m", o.stop_m, 0.0, o.ahead_m);
   c.range("wait_s", o.wait_s, 0.0, 600.0);
   c.range("min_points", o.min_points, 1, 100);
-  c.range("hold_line", o.hold_line, 0.0, 2.0);
-  c.range("hold_probe_m", o.hold_probe_m, 0.05, 3.0);
 }
 
 PeopleCaution::PeopleCaution(const PeopleOptions& options)
@@ -44,23 +42,10 @@ bool PeopleCaution::vote(const DriveContext& ctx, const CandidateSet& cs, Votes*
   if (since_us_ == 0) since_us_ = std::max<std::uint64_t>(ctx.now_us, 1);
   if (static_cast<double>(ctx.now_us - since_us_) * 1e-6 > opt_.wait_s) return false;
   const double vmax = cs.options().max_speed_mps;
-  // Holding the link's line: its side offset now and after each arc's first hold_probe_m.
-  const hal::Vec2 line = ctx.goal - ctx.from;
-  const double len = line.norm();
-  const auto offset = [&](hal::Vec2 p) {
-    if (len < 1e-6) return 0.0;
-    const hal::Vec2 r = p - ctx.from;
-    return std::abs(line.x * r.y - line.y * r.x) / len;
-  };
-  const double off0 = offset(ctx.pose.translation());
   for (int i = 0; i < cs.size(); ++i) {
     const DriveCandidate& c = cs[i];
     double v = 0.0;
-    if (c.kind == CandidateKind::kArc) {
-      v = d < opt_.stop_m ? -1.0 : 1.0 - 2.5 * c.speed_mps / vmax;
-      const double off1 = offset(along(ctx.pose, c, opt_.hold_probe_m, vmax).translation());
-      v += opt_.hold_line * std::clamp((off0 - off1) / (0.5 * opt_.hold_probe_m), -1.0, 1.0);
-    }
+    if (c.kind == CandidateKind::kArc) v = d < opt_.stop_m ? -1.0 : 1.0 - 2.5 * c.speed_mps / vmax;
     if (c.kind == CandidateKind::kStop) v = d < opt_.stop_m ? 1.0 : 0.0;
     (*votes)[static_cast<std::size_t>(i)] = std::clamp(v, -1.0, 1.0);
   }

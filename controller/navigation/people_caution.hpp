@@ -18,12 +18,6 @@ struct PeopleOptions {
   double stop_m = 0.7;         // nearer than this, standing still is preferred
   double wait_s = 6.0;         // waiting this long, the robot goes round instead
   int min_points = 2;          // unmapped points needed (one could be a sonar artefact)
-  // Near people the robot holds the link's line: arcs voted up by how much closer to it they
-  // bring the robot over their first hold_probe_m, down by how much farther. A robot that
-  // swerves from one walker steps into the next one's way; one that keeps its line is
-  // predictable and leaves the lanes beside it free.
-  double hold_line = 0.5;
-  double hold_probe_m = 0.5;
 };
 
 void check(const PeopleOptions& o, const base::OptionCheck& c);

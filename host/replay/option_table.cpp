@@ -163,7 +163,6 @@ template <class V> void fields(const std::string& p, ctl::navigation::Navigation
   v(p + "avoid.step_m", o.avoid.step_m);
   v(p + "avoid.safety_m", o.avoid.safety_m);
   v(p + "avoid.comfort_m", o.avoid.comfort_m);
-  v(p + "avoid.unmapped_comfort_m", o.avoid.unmapped_comfort_m);
   v(p + "avoid.decel_mps2", o.avoid.decel_mps2);
   v(p + "avoid.reaction_s", o.avoid.reaction_s);
   v(p + "move.lookahead_m", o.move.lookahead_m);
@@ -178,8 +177,6 @@ template <class V> void fields(const std::string& p, ctl::navigation::Navigation
   v(p + "people.stop_m", o.people.stop_m);
   v(p + "people.wait_s", o.people.wait_s);
   v(p + "people.min_points", o.people.min_points);
-  v(p + "people.hold_line", o.people.hold_line);
-  v(p + "people.hold_probe_m", o.people.hold_probe_m);
   v(p + "escape.stuck_s", o.escape.stuck_s);
   v(p + "escape.min_progress_m", o.escape.min_progress_m);
   v(p + "escape.escape_s", o.escape.escape_s);

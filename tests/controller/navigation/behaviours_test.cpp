@@ -7,7 +7,6 @@
 #include "controller/navigation/avoid_obstacles.hpp"
 #include "controller/navigation/doorway_centering.hpp"
 #include "controller/navigation/move_to_place.hpp"
-#include "controller/navigation/people_caution.hpp"
 #include "hal/io/robot_config_file.hpp"
 
 namespace magellan::controller::navigation {
@@ -128,69 +127,6 @@ TEST_CASE("avoid-obstacles vetoes driving on along someone standing against the 
   CHECK(straight == kSpeeds);
   for (int i = 0; i < s.cs.size(); ++i)
     if (s.cs[i].kind == CandidateKind::kSpin) CHECK_FALSE(no[static_cast<std::size_t>(i)]);
-}
-
-TEST_CASE("avoid-obstacles keeps its comfort gap from the map's walls, only the safety gap from people", "[unit]") {
-  // A line of points 0.25 m beside the straight path (gap to the body): a wall there lowers
-  // straight on's vote for room; someone walking past there (points not on the map) does not
-  // -- swerving from them steps into the next walker's lane. Nothing is vetoed either way.
-  AvoidObstacles avoid{AvoidOptions{}};
-  const auto straight_vote = [&](bool mapped, bool* vetoed) {
-    Scene s;
-    const double y = s.ctx.radius_m + 0.25;
-    for (double x = 0.0; x <= 2.0; x += 0.05) s.mem.add_point({{x, y}, 0, PointSource::kIr, mapped});
-    Votes v{};
-    Vetoes no{};
-    Clearances cl;
-    avoid.vote(s.ctx, s.cs, &v, &no, &cl);
-    const auto k = static_cast<std::size_t>(s.index_of(CandidateKind::kArc, 0.4, 0.0));
-    *vetoed = no[k];
-    return v[k];
-  };
-  bool vetoed_wall = true, vetoed_person = true;
-  const double wall = straight_vote(true, &vetoed_wall), person = straight_vote(false, &vetoed_person);
-  CHECK_FALSE(vetoed_wall);
-  CHECK_FALSE(vetoed_person);
-  CHECK(person == Approx(1.0));
-  CHECK(wall < person - 0.3);
-}
-
-TEST_CASE("near people the robot holds the link's line", "[unit]") {
-  // Someone 1 m ahead, the robot 0.3 m to the right of its link's line: arcs back towards the
-  // line are voted above the same arcs away from it; on the line, straight on above both.
-  grid::EvidenceGrid room;
-  for (int y = 0; y < room.height(); ++y)
-    for (int x = 0; x < room.width(); ++x) room.set_log_odds(x, y, -50);
-  PeopleCaution people{PeopleOptions{}};
-  const auto votes = [&](double offset) {
-    Scene s;
-    s.ctx.room_grid = &room;
-    s.ctx.from = {-2.0, 0.0};
-    s.ctx.goal = {5.0, 0.0};
-    s.ctx.pose = {0.0, offset, 0.0};
-    for (int k = 0; k < 8; ++k) s.mem.add_point({{1.0, offset + 0.05 * (k - 4)}, 0, PointSource::kLaser, false});
-    s.ctx.now_us = 1'000'000;
-    Votes v{};
-    people.reset();
-    REQUIRE(people.vote(s.ctx, s.cs, &v));
-    const auto at = [&](double k) {
-      // The slowest arc of the curvature nearest k.
-      int best = -1;
-      for (int i = 0; i < s.cs.size(); ++i)
-        if (s.cs[i].kind == CandidateKind::kArc && std::abs(s.cs[i].speed_mps - 0.4 / 3.0) < 1e-6 &&
-            (best < 0 || std::abs(s.cs[i].curvature_per_m - k) < std::abs(s.cs[best].curvature_per_m - k)))
-          best = i;
-      REQUIRE(best >= 0);
-      REQUIRE(std::abs(s.cs[best].curvature_per_m - k) < 0.05);
-      return v[static_cast<std::size_t>(best)];
-    };
-    return std::array<double, 3>{at(-0.9), at(0.0), at(0.9)};
-  };
-  const auto off = votes(-0.3);
-  CHECK(off[2] > off[0] + 0.3);  // left, towards the line, over right, away from it
-  const auto on = votes(0.0);
-  CHECK(on[1] > on[0]);
-  CHECK(on[1] > on[2]);
 }
 
 TEST_CASE("doorway centring aims at the middle of a narrow gap", "[unit]") {

@@ -2,8 +2,6 @@
 // source each change it (replay compares the hash every tick).
 #include <catch2/catch.hpp>
 
-#include <cmath>
-
 #include "controller/navigation/obstacle_memory.hpp"
 #include "hal/io/robot_config_file.hpp"
 
@@ -52,11 +50,6 @@ TEST_CASE("the obstacle memory tells the room map's points from the others", "[u
   CHECK(m[0].mapped);
   CHECK(m[1].mapped);
   CHECK_FALSE(m[2].mapped);
-  double mapped = 0.0, unmapped = 0.0;
-  m.nearest_split({0.0, 0.0}, &mapped, &unmapped);
-  CHECK(mapped == Approx(1.0));
-  CHECK(unmapped == Approx(std::hypot(0.5, 0.6)));
-  CHECK(m.nearest({0.0, 0.0}) == Approx(std::hypot(0.5, 0.6)));
   m.classify(nullptr);
   for (int i = 0; i < m.size(); ++i) CHECK(m[i].mapped);
 }

@@ -214,3 +214,26 @@ TEST_CASE("a trip that starts at its goal approaches the centre and confirms it"
   CHECK(t.links == 0);
   CHECK(t.arrival_offset_in < 12.0);
 }
+
+// Odometry halted the robot at the goal 0.88 m from its centre, and the arrival's answer said
+// so: the trip used to end "arrived" there (a false arrival, Stanford seed 9's third task);
+// an answer beyond the goal's search window now sends the robot to the centre first.
+TEST_CASE("an arrival at the goal that its answer puts off the centre approaches the centre", "[integration]") {
+  ExperimentOptions o;
+  o.world = "stanford";
+  o.layout = "rearranged";
+  o.task_limit = 3;
+  o.seed = 9;
+  int approaches = 0;
+  const ExperimentResult r = host::sim::run_experiment(o, [&](int task, const Event& e, const std::string&) {
+    const auto* p = e.get<controller::core::PhaseChanged>();
+    if (task == 2 && p && p->phase == controller::core::NavPhase::kApproaching) ++approaches;
+  });
+  REQUIRE(r.tasks.size() == 3);
+  const auto& t = r.tasks.back();
+  CHECK(t.from == "lab_north");
+  CHECK(t.to == "lab_east");
+  CHECK(approaches >= 1);
+  CHECK(t.outcome != host::sim::kFalseArrival);
+  CHECK(t.succeeded);
+}
