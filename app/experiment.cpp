@@ -51,6 +51,10 @@ int count_of(const ExperimentResult& r, bool TaskRecord::*field) {
   return count_if(r, [&](const TaskRecord& k) { return k.*field; });
 }
 
+int identified_starts(const ExperimentResult& r) {
+  return count_if(r, [](const TaskRecord& k) { return k.start_identified(); });
+}
+
 int false_arrivals(const ExperimentResult& r) {
   return count_if(r, [](const TaskRecord& k) { return k.outcome == host::sim::kFalseArrival; });
 }
@@ -71,10 +75,9 @@ void print_tasks(const ExperimentResult& r) {
 }
 
 void print_summary(const ExperimentArgs& a, const ExperimentResult& r) {
-  int started = 0, identified = 0, kidnapped = 0, noticed = 0, recovered = 0;
+  const int started = count_of(r, &TaskRecord::start_recognized), identified = identified_starts(r);
+  int kidnapped = 0, noticed = 0, recovered = 0;
   for (const TaskRecord& k : r.tasks) {
-    started += k.start_recognized ? 1 : 0;
-    identified += k.start_identified() ? 1 : 0;
     if (k.kidnapped_at_s >= 0) {
       ++kidnapped;
       noticed += k.noticed_after_s >= 0 && k.noticed_after_s <= 30.0 ? 1 : 0;
@@ -133,7 +136,7 @@ void write_json(const ExperimentArgs& a, const ExperimentResult& r) {
                 {"tasks", static_cast<std::int64_t>(r.tasks.size())}, {"succeeded", r.succeeded()},
                 {"collisions", r.collisions()}, {"false_arrivals", false_arrivals(r)},
                 {"start_recognized", count_of(r, &TaskRecord::start_recognized)},
-                {"start_identified", count_if(r, [](const TaskRecord& k) { return k.start_identified(); })},
+                {"start_identified", identified_starts(r)},
                 {"recognition_err_in_median", median_of(r, &TaskRecord::start_err_in)},
                 {"arrival_err_in_median", median_of(r, &TaskRecord::arrival_err_in)},
                 {"path_ratio_median", median_of(r, &TaskRecord::path_ratio)}, {"per_task", per_task},

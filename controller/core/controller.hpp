@@ -154,12 +154,12 @@ class Controller {
   void nav_phase(NavPhase p);
   void nav_recognize(bool with_prior);
   void nav_recognition_done(hal::CommandFrame& out);
-  // Whether an answer sought with the pose prior puts the robot where odometry does.
   // Where a recognition answer (the robot at the sweep's start, in its room) puts the robot
   // now: the base has not moved since the sweep began.
   hal::Pose2 answer_now(const hal::Pose2& answer_in_room) const {
     return answer_in_room * (sweep_frame_.inverse() * odometry_.state().pose);
   }
+  // Whether an answer sought with the pose prior puts the robot where odometry does.
   bool nav_agrees_with_odometry(const recognition::RecognitionResult& r) const;
   // Whether continuous localization registered the pose moments ago (trust_travel_m), and
   // going on from the nearest place by it.
@@ -186,13 +186,16 @@ class Controller {
   PlaceId nav_settled_start(const recognition::RecognitionResult& r) const;
   void nav_keep_candidates(const recognition::Candidate* candidates, int count, const Origins* origins = nullptr);
   void nav_hypothesis_from(const recognition::Candidate* candidates, int count, int best, const Origins* origins = nullptr);
+  // The answer as where the robot is (Localized, with the start place it settles if any).
   void nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in_room, hal::CommandFrame& out, bool global,
-                 bool resolved);
+                 bool resolved, PlaceId settles_start = PlaceId{});
   void nav_plan();
   void nav_start_link();
   // Recognized at the goal: drive to its centre and confirm there (NavPhase::kApproaching).
   void nav_approach();
   void nav_start_leg(NavPhase phase, hal::Vec2 to, double limit_s);
+  // A leg's time limit: the link limit's base plus per metre from here to `to`.
+  double nav_leg_limit_s(hal::Vec2 to) const;
   void nav_drive(const hal::SensorFrame& frame, hal::CommandFrame& out, motion::Velocities* v);
   void nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& out);
   void nav_switch_room(hal::CommandFrame& out);

@@ -117,7 +117,7 @@ void Controller::nav_recognition_done(hal::CommandFrame& out) {
 }
 
 void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in_room, hal::CommandFrame& out,
-                           bool global, bool resolved) {
+                           bool global, bool resolved, PlaceId settles_start) {
   // The sweep began where the robot still stands: the answer is the pose now.
   const hal::Pose2 pose = answer_now(pose_in_room);
   const bool room_changed = snap_.active_room != room;
@@ -128,22 +128,20 @@ void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in
   nav_.rejections_in_row = 0;
   Localized l;
   l.place = place, l.global = global, l.resolved = resolved, l.hypothesis = nav_.hypothesis;
-  l.start = nav_.settles_start;
-  nav_.settles_start = PlaceId{};
+  l.start = settles_start;
   emit(nav_.command_id, Severity::kInfo, l);
 }
 
 void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
   if (recognized(r)) {
     // After a short move the start is the place recognized from a step away.
-    if (nav_.candidate_count > 0) nav_.settles_start = r.place;
-    nav_adopt(r.place, r.room, r.pose_in_room, out, true, nav_.candidate_count > 0);
+    const bool moved = nav_.candidate_count > 0;
+    nav_adopt(r.place, r.room, r.pose_in_room, out, true, moved, moved ? r.place : PlaceId{});
     return nav_plan();
   }
   recognition::Candidate found;
   if (r.status == RecognitionStatus::kAmbiguous && nav_resolve(r, &found)) {
-    nav_.settles_start = found.place;
-    nav_adopt(found.place, found.room, found.pose_in_room, out, true, true);
+    nav_adopt(found.place, found.room, found.pose_in_room, out, true, true, found.place);
     return nav_plan();
   }
   const bool look_alike = r.status == RecognitionStatus::kAmbiguous &&
@@ -178,6 +176,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
     }
     return nav_lost(LostReason::kDisagreement);
   }
+  PlaceId start;  // the start place a hypothesis' recognized arrival settles
   if (nav_.hypothesis) {
     // The start was a hypothesis: a recognized arrival settles it; the link learns nothing.
     nav_.hypothesis = false;
@@ -191,9 +190,8 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
       // the robot: both are settled.
       const recognition::Candidate found = consistent[0];
       nav_.candidate_count = 0;
-      nav_.settles_start = origins[0];
       if (found.place != nav_.target) nav_link_failed(LinkFailure::kWrongPlace, false);
-      nav_adopt(found.place, found.room, found.pose_in_room, out, true, true);
+      nav_adopt(found.place, found.room, found.pose_in_room, out, true, true, origins[0]);
       if (found.place == nav_.target) ++nav_.links_done;
       return nav_plan();
     }
@@ -214,19 +212,18 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
       return nav_plan();
     }
     // A recognized arrival settles the start it is consistent with.
-    const PlaceId start = recognized(r) ? nav_settled_start(r) : PlaceId{};
+    if (recognized(r)) start = nav_settled_start(r);
     nav_.candidate_count = 0;
     if (recognized(r) && r.place != nav_.target) {
       nav_link_failed(LinkFailure::kWrongPlace, false);
-      nav_.settles_start = start;
-      nav_adopt(r.place, r.room, r.pose_in_room, out, true, true);
+      nav_adopt(r.place, r.room, r.pose_in_room, out, true, true, start);
       return nav_plan();
     }
     if (!recognized(r)) {
       nav_link_failed(LinkFailure::kNotConfirmed, false);
       return nav_lost(LostReason::kDisagreement);
     }
-    nav_.settles_start = start;  // the hypothesis was right: its arrival, below
+    // The hypothesis was right: its arrival, below, settles the start.
   }
   if (recognized(r) && r.place == nav_.target && nav_agrees_with_odometry(r)) {
     const int n = network_.record(map_, nav_.link, true, snap_.timestamp_us, changes_.data(),
@@ -236,7 +233,7 @@ void Controller::nav_confirm_result(const recognition::RecognitionResult& r, hal
                        static_cast<double>(snap_.timestamp_us - nav_.leg_started_us) * 1e-6});
     nav_learn(n);
     ++nav_.links_done;
-    nav_adopt(r.place, r.room, r.pose_in_room, out, !nav_.with_prior, r.resolved_by_prior);
+    nav_adopt(r.place, r.room, r.pose_in_room, out, !nav_.with_prior, r.resolved_by_prior, start);
     if (nav_.current == nav_.goal) {
       // Odometry halted the robot at the goal, but the answer puts it beyond the goal's search
       // window from the centre (odometry was off by as much): not an arrival yet -- to the
@@ -310,14 +307,17 @@ void Controller::nav_start_leg(NavPhase phase, hal::Vec2 to, double limit_s) {
   nav_phase(phase);
 }
 
+double Controller::nav_leg_limit_s(hal::Vec2 to) const {
+  return opt_.executive.link_time_base_s +
+         opt_.executive.link_time_per_m_s * (to - odometry_.state().pose.translation()).norm();
+}
+
 void Controller::nav_approach() {
   const auto to = place_in_active(nav_.goal);
   if (!to || ++nav_.approaches > opt_.executive.relocalize_attempts) return nav_finish(NavOutcome::kNotRecognized);
   nav_.target = nav_.goal;
   nav_.target_room = map_.place(nav_.goal).room;
-  nav_start_leg(NavPhase::kApproaching, *to,
-                opt_.executive.link_time_base_s +
-                    opt_.executive.link_time_per_m_s * (*to - odometry_.state().pose.translation()).norm());
+  nav_start_leg(NavPhase::kApproaching, *to, nav_leg_limit_s(*to));
 }
 
 void Controller::nav_start_link() {
@@ -328,8 +328,7 @@ void Controller::nav_start_link() {
   const auto to = place_in_active(l.to);
   if (!to) return nav_finish(NavOutcome::kNoRoute);  // no transform into the target's room
   nav_.switch_pending = nav_.target_room != snap_.active_room;
-  const double limit = opt_.executive.link_time_base_s +
-                       opt_.executive.link_time_per_m_s * (*to - odometry_.state().pose.translation()).norm();
+  const double limit = nav_leg_limit_s(*to);
   emit(nav_.command_id, Severity::kInfo, LinkStarted{nav_.link, l.confidence, limit});
   nav_start_leg(NavPhase::kTraversing, *to, limit);
 }
@@ -355,7 +354,6 @@ void Controller::nav_lost(LostReason why) {
   nav_.registered = false;  // odometry means nothing until a registration is accepted again
   nav_.hypothesis = false;
   nav_.candidate_count = 0;
-  nav_.settles_start = PlaceId{};
   nav_.current = PlaceId{};
   nav_.attempts = 0;
   nav_phase(NavPhase::kRelocalizing);
@@ -444,8 +442,7 @@ void Controller::nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& 
         const auto a = place_in_active(l.from), b = place_in_active(l.to);
         const hal::Vec2 here = odometry_.state().pose.translation();
         const hal::Vec2 back = !b || (a && (*a - here).norm() <= (*b - here).norm()) ? (a ? *a : here) : *b;
-        return nav_start_leg(NavPhase::kReturning, back,
-                             opt_.executive.link_time_base_s + opt_.executive.link_time_per_m_s * (back - here).norm());
+        return nav_start_leg(NavPhase::kReturning, back, nav_leg_limit_s(back));
       }
     case NavPhase::kReturning:
       nav_phase(NavPhase::kRelocalizing);
@@ -467,7 +464,6 @@ void Controller::nav_leg_done(bool arrived, LinkFailure why, hal::CommandFrame& 
 
 void Controller::nav_finish(NavOutcome outcome) {
   snap_.drive = {};
-  nav_.settles_start = PlaceId{};
   emit(nav_.command_id, outcome == NavOutcome::kArrived ? Severity::kInfo : Severity::kWarning,
        NavigationFinished{nav_.goal, outcome, nav_.links_done, nav_.failures, nav_.replans});
   nav_.awaiting = false;

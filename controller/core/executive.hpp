@@ -121,10 +121,8 @@ struct NavState {
   RoomId hypothesis_room;
   hal::Pose2 hypothesis_pose;
   // The start place each kept candidate stands for (itself at the start; through a chain of
-  // look-alike arrivals, the start candidate it descends from), and the start place the
-  // answer being adopted settles (reported with Localized, then cleared).
+  // look-alike arrivals, the start candidate it descends from).
   std::array<PlaceId, recognition::kMaxCandidates> origins{};
-  PlaceId settles_start;
 };
 
 }  // namespace magellan::controller::core

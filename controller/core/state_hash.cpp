@@ -108,10 +108,10 @@ std::uint64_t Controller::state_hash() const {
   h.add(nav_.from);
   h.add(nav_.to);
   h.add(nav_.leg_started_us);
-  h.add(nav_.progress.best_m);
-  h.add(nav_.progress.since_us);
-  h.add(nav_.near.best_m);
-  h.add(nav_.near.since_us);
+  for (const ProgressWatch* w : {&nav_.progress, &nav_.near}) {
+    h.add(w->best_m);
+    h.add(w->since_us);
+  }
   h.add(nav_.approaching);
   h.add(nav_.approaches);
   h.add(nav_.registered);

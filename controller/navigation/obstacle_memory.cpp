@@ -81,19 +81,15 @@ double ObstacleMemory::nearest(hal::Vec2 q) const {
   return best;
 }
 
-void ObstacleMemory::classify(const grid::EvidenceGrid* room) {
-  for (ObstaclePoint& p : points_) {
-    p.mapped = true;
-    if (room == nullptr) continue;
-    // The pose is good to a cell or so: the point's cell or a neighbour not free is the map's.
-    const auto cell = room->world_to_cell(p.p);
-    if (!cell) continue;  // beyond the room's grid: nothing to compare with
-    bool on = false;
-    for (int dy = -1; dy <= 1 && !on; ++dy)
-      for (int dx = -1; dx <= 1 && !on; ++dx)
-        on = room->contains(cell->x + dx, cell->y + dy) && room->state(cell->x + dx, cell->y + dy) != grid::CellState::kFree;
-    p.mapped = on;
-  }
+bool on_room_map(const grid::EvidenceGrid* room, hal::Vec2 p) {
+  if (room == nullptr) return true;
+  const auto cell = room->world_to_cell(p);
+  if (!cell) return true;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (room->contains(cell->x + dx, cell->y + dy) && room->state(cell->x + dx, cell->y + dy) != grid::CellState::kFree)
+        return true;
+  return false;
 }
 
 std::uint64_t ObstacleMemory::state_hash() const {

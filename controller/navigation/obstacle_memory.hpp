@@ -37,10 +37,13 @@ struct ObstaclePoint {
   hal::Vec2 p;
   std::uint64_t t_us = 0;
   PointSource source = PointSource::kSonar;
-  // On the room's map (an occupied or unknown cell at the point or next to it), as classify()
-  // last found; false: something the map does not have -- a person, moved furniture.
-  bool mapped = true;
 };
+
+// Whether point p (in the room's frame) is on the room's map: an occupied or unknown cell at
+// it or next to it (the pose is good to a cell or so), or beyond the grid, where there is
+// nothing to compare with; false: something the map does not have -- a person, moved
+// furniture. Null room: every point is.
+bool on_room_map(const grid::EvidenceGrid* room, hal::Vec2 p);
 
 class ObstacleMemory {
  public:
@@ -63,8 +66,6 @@ class ObstacleMemory {
   const ObstaclePoint& operator[](int i) const { return points_[static_cast<std::size_t>(i)]; }
   // Distance from q to the nearest point (a large value when none).
   double nearest(hal::Vec2 q) const;
-  // Marks each point on `room` or not (the points are in its frame; null: every point mapped).
-  void classify(const grid::EvidenceGrid* room);
   std::uint64_t state_hash() const;
 
  private:

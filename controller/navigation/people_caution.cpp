@@ -25,7 +25,7 @@ double PeopleCaution::nearest_unmapped(const DriveContext& ctx) const {
     const double r = d.norm();
     if (r > ctx.radius_m + opt_.ahead_m) continue;
     if (std::abs(hal::wrap_angle(std::atan2(d.y, d.x) - ctx.pose.theta)) > opt_.half_angle_rad) continue;
-    if (mem[i].mapped) continue;  // the room's walls and furniture (classified by the driver)
+    if (on_room_map(ctx.room_grid, mem[i].p)) continue;  // the room's walls and furniture
     ++n;
     best = std::min(best, r - ctx.radius_m);
   }

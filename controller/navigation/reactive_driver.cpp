@@ -37,7 +37,6 @@ void ReactiveDriver::reset() {
 }
 
 DriveReport ReactiveDriver::drive(DriveContext ctx) {
-  memory_.classify(ctx.room_grid);
   ctx.obstacles = &memory_;
   ctx.speed_mps = last_speed_mps_;
   DriveReport r;

@@ -42,14 +42,9 @@ TEST_CASE("the obstacle memory tells the room map's points from the others", "[u
   const auto wall = room.world_to_cell({1.0, 0.0});
   REQUIRE(wall);
   room.set_log_odds(wall->x, wall->y, 100);
-  ObstacleMemory m({}, hal::io::default_robot_config());
-  m.add_point({{1.0, 0.0}, 0, PointSource::kLaser});
-  m.add_point({{1.0 + room.resolution(), 0.0}, 0, PointSource::kLaser});
-  m.add_point({{-0.5, 0.6}, 0, PointSource::kSonar});
-  m.classify(&room);
-  CHECK(m[0].mapped);
-  CHECK(m[1].mapped);
-  CHECK_FALSE(m[2].mapped);
-  m.classify(nullptr);
-  for (int i = 0; i < m.size(); ++i) CHECK(m[i].mapped);
+  const hal::Vec2 points[] = {{1.0, 0.0}, {1.0 + room.resolution(), 0.0}, {-0.5, 0.6}};
+  CHECK(controller::navigation::on_room_map(&room, points[0]));
+  CHECK(controller::navigation::on_room_map(&room, points[1]));
+  CHECK_FALSE(controller::navigation::on_room_map(&room, points[2]));
+  for (const hal::Vec2& q : points) CHECK(controller::navigation::on_room_map(nullptr, q));
 }
