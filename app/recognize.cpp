@@ -185,7 +185,7 @@ void write_json(const RecognizeArgs& a, const hal::sim::World& world, const Figu
 void write_csv(const std::string& path, const std::vector<Trial>& trials) {
   std::ostringstream f;
   f << "trial,place,true_x_m,true_y_m,true_theta_deg,answer,status,x_m,y_m,theta_deg,"
-       "trans_err_in,rot_err_deg,correct,outcome,ambiguity,score,margin,match_ms,evaluations,place_margin,pose_margin,"
+       "trans_err_in,rot_err_deg,correct,outcome,ambiguity,score,margin,match_ms,evaluations,place_margin,pose_margin,margin_needed,"
        "agreement,known,runner_up,runner_up_score,distinct_best_runner,distinct_runner_best,"
        "deficit_best_runner,closest,deficit_closest,unc_major_in,unc_minor_in,unc_direction_deg,unc_theta_deg,flat,"
        "err_along_in,err_across_in,uncertainty_covers,candidates\n";
@@ -198,7 +198,7 @@ void write_csv(const std::string& path, const std::vector<Trial>& trials) {
       << t.trans_err_m * kInchesPerMetre << ',' << t.rot_err_deg << ',' << t.correct << ','
       << host::sim::to_string(t.outcome) << ',' << controller::recognition::to_string(t.result.ambiguity) << ','
       << t.score << ',' << t.margin << ',' << t.match_ms << ',' << t.evaluations << ','
-      << t.result.place_margin << ',' << t.result.pose_margin << ',' << t.result.agreement << ','
+      << t.result.place_margin << ',' << t.result.pose_margin << ',' << t.result.margin_needed << ',' << t.result.agreement << ','
       << t.result.known << ',' << (t.candidates.size() > 1 ? t.candidates[1] : "") << ','
       << (t.result.candidate_count > 1 ? t.result.candidates[1].score : -1) << ','
       << t.distinct_best_runner << ',' << t.distinct_runner_best << ',' << t.deficit_best_runner << ',' << t.closest << ','

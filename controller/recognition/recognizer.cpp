@@ -1,6 +1,7 @@
 #include "controller/recognition/recognizer.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "controller/match/reference_score.hpp"
@@ -40,6 +41,7 @@ void check(const RecognizerOptions& o, const base::OptionCheck& c) {
   c.nested("search", o.search);
   c.range("min_agreement", o.min_agreement, 0.0, 1.0);
   c.range("min_margin", o.min_margin, 0, 1 << 24);
+  c.range("margin_sigmas", o.margin_sigmas, 0.0, 100.0);
   c.range("prior_window_rad", o.prior_window_rad, 0.0, hal::kPi);
   c.range("alias_distinctness", o.alias_distinctness, 0.0, 1.0);
   c.range("similar_distinctness", o.similar_distinctness, o.alias_distinctness, 1.0);
@@ -175,16 +177,19 @@ void Recognizer::finish() {
     const double keep = options_.flat_fraction * agree;
     flat = result_.deficit_x < keep || result_.deficit_y < keep;
   }
+  // The lead a margin needs grows with the evidence the best place does not explain.
+  const double noise = std::sqrt(static_cast<double>(std::max(0, known - agree)));
+  result_.margin_needed = std::max(options_.min_margin, static_cast<int>(std::ceil(options_.margin_sigmas * noise)));
   result_.status = RecognitionStatus::kAmbiguous;
   if (result_.agreement < options_.min_agreement)
     result_.status = RecognitionStatus::kUnknown;
   else if (list_look_alikes())
     result_.ambiguity = Ambiguity::kLookAlike;
-  else if (result_.place_margin < options_.min_margin)
+  else if (result_.place_margin < result_.margin_needed)
     result_.ambiguity = Ambiguity::kPlaceMargin;
   else if (result_.agreement < options_.similar_min_agreement && similar_candidate())
     result_.ambiguity = Ambiguity::kWeakEvidence;
-  else if (result_.pose_margin < options_.min_margin)
+  else if (result_.pose_margin < result_.margin_needed)
     result_.ambiguity = Ambiguity::kPoseMargin;
   else if (flat)
     result_.ambiguity = Ambiguity::kSlides;

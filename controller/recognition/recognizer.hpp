@@ -47,6 +47,12 @@ struct RecognizerOptions {
   // Score lead of the best place over the next place, and of the best pose over a distinct
   // pose of the same place, below which the answer is "ambiguous" (cells).
   int min_margin = 25;
+  // ... and below margin_sigmas times the noise of the evidence the best place does not
+  // explain: sqrt(d), d the known recognition cells that disagree with the best place at the
+  // answer's pose. Each such cell (a person's trail, an echo, furniture moved) may move two
+  // candidates' scores apart by about a cell, independently of the others; a lead within
+  // three standard deviations of that sum is a tie (docs/recognition.md).
+  double margin_sigmas = 3.0;
   // Look-alike places (map::Similarity, measured at teaching): two places whose grids match
   // so well that the share of either's evidence the other lacks or contradicts is below this
   // cannot be told apart by a sweep -- a person in the way, a sonar echo or a teaching
@@ -104,7 +110,7 @@ struct Candidate {
 // Why an answer is ambiguous.
 enum class Ambiguity : std::uint8_t {
   kNone = 0,
-  kPlaceMargin = 1,  // another place scores within min_margin of the best
+  kPlaceMargin = 1,  // another place scores within margin_needed of the best
   kPoseMargin = 2,   // another heading in the best place does
   kLookAlike = 3,    // the best place has look-alikes (alias_distinctness)
   kWeakEvidence = 4, // similar places, and the sweep explains too little to choose
@@ -122,6 +128,7 @@ struct RecognitionResult {
   int place_margin = 0;        // best place's lattice score minus the next place's
   int pose_margin = 0;         // best pose's lead over a distinct heading in the same place
   int margin = 0;              // the smaller of the two: how clear the answer is
+  int margin_needed = 0;       // the lead either margin needs (min_margin, margin_sigmas)
   double agreement = 0.0;       // fraction of the recognition grid's known cells that agree
   // Agreement lost by the best slide along the place grid's x (y) axis (profile_cells); -1
   // without a profile. An axis is flat when this is under flat_fraction of the agreement.

@@ -74,6 +74,7 @@ template <class V> void fields(const std::string& p, ctl::recognition::Recognize
   v(p + "search.place_margin_cap", s.place_margin_cap);
   v(p + "min_agreement", o.min_agreement);
   v(p + "min_margin", o.min_margin);
+  v(p + "margin_sigmas", o.margin_sigmas);
   v(p + "alias_distinctness", o.alias_distinctness);
   v(p + "similar_distinctness", o.similar_distinctness);
   v(p + "similar_min_agreement", o.similar_min_agreement);

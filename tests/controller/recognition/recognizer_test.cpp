@@ -1,5 +1,6 @@
 // The recognizer on its own (paper 2.3): places swept in synthetic rooms, a recognition grid
 // swept at one of them, and the rules that turn scores into recognized / ambiguous / unknown.
+#include <cmath>
 #include <catch2/catch.hpp>
 
 #include <limits>
@@ -90,6 +91,28 @@ TEST_CASE("the unknown and ambiguous thresholds turn the same scores into other 
   CHECK(s.recognize(o).status == RecognitionStatus::kAmbiguous);
   o.min_margin = base.margin;  // exactly the lead: still recognized
   CHECK(s.recognize(o).status == RecognitionStatus::kRecognized);
+}
+
+TEST_CASE("the lead an answer needs grows with the evidence the best place does not explain", "[unit]") {
+  Scenes s(false);
+  const RecognitionResult base = s.recognize(RecognizerOptions{});
+  REQUIRE(base.status == RecognitionStatus::kRecognized);
+  // The known cells that disagree with the best place: three standard deviations of their sum.
+  const int disagree = base.known - static_cast<int>(std::lround(base.agreement * base.known));
+  REQUIRE(disagree > 0);
+  const int sigmas3 = static_cast<int>(std::ceil(3.0 * std::sqrt(static_cast<double>(disagree))));
+  CHECK(std::abs(base.margin_needed - std::max(RecognizerOptions{}.min_margin, sigmas3)) <= 1);
+  CHECK(base.margin >= base.margin_needed);
+  RecognizerOptions o;
+  o.min_margin = 0;
+  o.margin_sigmas = 0.0;  // no floor and no noise: the lead needed is nothing
+  CHECK(s.recognize(o).margin_needed == 0);
+  // Asking for more standard deviations than the lead holds turns the same scores ambiguous.
+  o.margin_sigmas = (base.margin + 1.0) / std::sqrt(static_cast<double>(disagree)) + 0.01;
+  const RecognitionResult tie = s.recognize(o);
+  CHECK(tie.status == RecognitionStatus::kAmbiguous);
+  CHECK(tie.score == base.score);
+  CHECK(tie.margin_needed > base.margin);
 }
 
 TEST_CASE("two places with the same grid are ambiguous, however high the score", "[unit]") {
