@@ -12,6 +12,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/fault_options.hpp"
 #include "app/record_option.hpp"
 #include "host/report.hpp"
 #include "host/sim/experiment.hpp"
@@ -32,6 +33,7 @@ struct ExperimentArgs {
   std::string csv;
   std::string events;
   std::string record;
+  std::vector<std::string> faults;
 };
 
 double median_of(const ExperimentResult& r, double TaskRecord::*field) {
@@ -63,14 +65,15 @@ std::string num(double v, int d) { return v < 0 ? "-" : fixed(v, d); }
 
 void print_tasks(const ExperimentResult& r) {
   host::Table t({"#", "from", "to", "start", "start err in/deg", "outcome", "arrival err in/deg", "offset in",
-                 "links", "fail", "plans", "path m", "ratio", "sim s", "contacts"});
+                 "links", "fail", "plans", "path m", "ratio", "sim s", "contacts", "kept waiting s"});
   for (const TaskRecord& k : r.tasks)
     t.row({std::to_string(k.index + 1), k.from, k.to,
            k.start_recognized ? "yes" : k.start_identified() ? "by " + k.start_identified_by : "no",
            num(k.start_err_in, 1) + " / " + num(k.start_err_deg, 1), k.outcome,
            num(k.arrival_err_in, 1) + " / " + num(k.arrival_err_deg, 1), num(k.arrival_offset_in, 1),
            std::to_string(k.links), std::to_string(k.failures), std::to_string(k.replans), fixed(k.path_m, 1),
-           num(k.path_ratio, 2), fixed(k.sim_s, 0), std::to_string(k.collisions)});
+           num(k.path_ratio, 2), fixed(k.sim_s, 0), std::to_string(k.collisions),
+           fixed(k.people_waited_s, 0)});
   std::cout << t.render();
 }
 
@@ -100,6 +103,8 @@ void print_summary(const ExperimentArgs& a, const ExperimentResult& r) {
   t.row({"path / shortest collision-free route, median", fixed(median_of(r, &TaskRecord::path_ratio), 2), "-"});
   t.row({"contacts with walls, furniture or people", std::to_string(r.collisions()), "none reported"});
   t.row({"false arrivals (said arrived, truly away from the goal)", std::to_string(false_arrivals(r)), "-"});
+  t.row({"people kept waiting by the robot in their way, person-s (turned back)",
+         fixed(r.people_waited_s(), 0) + " (" + std::to_string(r.people_turned_back()) + ")", "-"});
   if (!r.blocked_links.empty())
     t.row({"failed attempts on the blocked link before re-routing", std::to_string(r.attempts_before_reroute), "-"});
   if (kidnapped > 0) {
@@ -121,7 +126,8 @@ toml::table task_json(const TaskRecord& k) {
                      {"arrival_err_deg", k.arrival_err_deg}, {"arrival_offset_in", k.arrival_offset_in},
                      {"links", k.links}, {"failures", k.failures}, {"replans", k.replans}, {"path_m", k.path_m},
                      {"shortest_m", k.shortest_m}, {"path_ratio", k.path_ratio}, {"sim_s", k.sim_s},
-                     {"collisions", k.collisions}, {"kidnapped_at_s", k.kidnapped_at_s},
+                     {"collisions", k.collisions}, {"people_waited_s", k.people_waited_s},
+                     {"people_turned_back", k.people_turned_back}, {"kidnapped_at_s", k.kidnapped_at_s},
                      {"noticed_after_s", k.noticed_after_s}, {"visited", visited}};
 }
 
@@ -135,12 +141,14 @@ void write_json(const ExperimentArgs& a, const ExperimentResult& r) {
   toml::table j{{"world", r.world}, {"seed", static_cast<std::int64_t>(a.o.seed)},
                 {"tasks", static_cast<std::int64_t>(r.tasks.size())}, {"succeeded", r.succeeded()},
                 {"collisions", r.collisions()}, {"false_arrivals", false_arrivals(r)},
+                {"people_waited_s", r.people_waited_s()}, {"people_turned_back", r.people_turned_back()},
                 {"start_recognized", count_of(r, &TaskRecord::start_recognized)},
                 {"start_identified", identified_starts(r)},
                 {"recognition_err_in_median", median_of(r, &TaskRecord::start_err_in)},
                 {"arrival_err_in_median", median_of(r, &TaskRecord::arrival_err_in)},
                 {"path_ratio_median", median_of(r, &TaskRecord::path_ratio)}, {"per_task", per_task},
                 {"link_changes", changes}};
+  if (!a.o.faults.empty()) j.insert("faults", faults_json(a.o.faults));
   if (!a.o.block.empty()) {
     toml::array links;
     for (const std::string& l : r.blocked_links) links.push_back(l);
@@ -156,13 +164,14 @@ void write_csv(const std::string& path, const ExperimentResult& r) {
   if (!f) throw std::runtime_error("cannot write " + path);
   f << "task,from,to,outcome,start_recognized,start_err_in,start_err_deg,arrival_err_in,arrival_err_deg,"
        "arrival_offset_in,links,failures,replans,path_m,shortest_m,path_ratio,sim_s,collisions,kidnapped_at_s,"
-       "noticed_after_s,start_identified_by\n";
+       "noticed_after_s,start_identified_by,people_waited_s,people_turned_back\n";
   for (const TaskRecord& k : r.tasks)
     f << k.index + 1 << ',' << k.from << ',' << k.to << ',' << k.outcome << ',' << (k.start_recognized ? 1 : 0) << ','
       << k.start_err_in << ',' << k.start_err_deg << ',' << k.arrival_err_in << ',' << k.arrival_err_deg << ','
       << k.arrival_offset_in << ',' << k.links << ',' << k.failures << ',' << k.replans << ',' << k.path_m << ','
       << k.shortest_m << ',' << k.path_ratio << ',' << k.sim_s << ',' << k.collisions << ',' << k.kidnapped_at_s
-      << ',' << k.noticed_after_s << ',' << k.start_identified_by << '\n';
+      << ',' << k.noticed_after_s << ',' << k.start_identified_by << ',' << k.people_waited_s << ','
+      << k.people_turned_back << '\n';
   std::cout << "wrote " << path << '\n';
 }
 
@@ -173,6 +182,7 @@ void run(ExperimentArgs& a) {
   a.o.people = a.people != "off";
   a.o.task_limit = a.tasks == "all" ? 0 : std::stoi(a.tasks);
   if (a.o.task_limit < 0 || a.o.repeat < 1) throw std::runtime_error("--tasks and --repeat must be positive");
+  a.o.faults = faults_of(hal::sim::load_world(a.o.world), a.faults);
   a.o.observe = recorder(a.record, "experiment", a.o.world, a.o.seed, a.o.db);
   std::ostringstream events;
   const ExperimentResult r = host::sim::run_experiment(
@@ -190,7 +200,8 @@ void run(ExperimentArgs& a) {
   std::cout << "magellan experiment: world " << r.world << ", layout " << (a.o.layout.empty() ? "as taught" : a.o.layout)
             << ", people " << a.people << ", seed " << a.o.seed
             << (a.o.block.empty() ? "" : ", door " + a.o.block + " closed after teaching")
-            << (a.o.reopen_after >= 0 ? " (opened after task " + std::to_string(a.o.reopen_after) + ")" : "") << "\n\n";
+            << (a.o.reopen_after >= 0 ? " (opened after task " + std::to_string(a.o.reopen_after) + ")" : "")
+            << (a.o.faults.empty() ? "" : ", faults after teaching: " + fault_list(a.o.faults)) << "\n\n";
   print_tasks(r);
   print_summary(a, r);
   if (r.run_id != 0) std::cout << "link changes recorded in " << a.o.db << " (run " << r.run_id << ")\n";
@@ -224,6 +235,7 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--events", args->events,
                   "Write every step of every task (as `magellan navigate` prints them: recognitions, plans, "
                   "traversals, confidence changes, lost robots) to this file, one line each, led by the task number");
+  add_fault_option(cmd, &args->faults);
   add_record_option(*cmd, args->record);
   cmd->callback([args] { run(*args); });
 }

@@ -134,8 +134,9 @@ void Controller::nav_adopt(PlaceId place, RoomId room, const hal::Pose2& pose_in
 
 void Controller::nav_start_result(const recognition::RecognitionResult& r, hal::CommandFrame& out) {
   if (recognized(r)) {
-    // After a short move the start is the place recognized from a step away.
-    const bool moved = nav_.candidate_count > 0;
+    // After a short move the start is the place recognized from a step away -- whether the
+    // answer before it was ambiguous (candidates kept) or unknown (someone in the sweep).
+    const bool moved = nav_.candidate_count > 0 || nav_.attempts > 0;
     nav_adopt(r.place, r.room, r.pose_in_room, out, true, moved, moved ? r.place : PlaceId{});
     return nav_plan();
   }

@@ -32,7 +32,7 @@ struct StillCheckOptions {
   double tolerance_fraction = 0.05;  // ... plus this share of the longer one
   double align_rad = 0.01;           // headings this close count as the same bearing
   int min_beams = 8;                 // fewer compared beams decide nothing
-  double min_agreement = 0.35;       // upper median of the agreements below this: moved
+  double min_agreement = 0.40;       // upper median of the agreements below this: moved
 };
 
 void check(const StillCheckOptions& o, const base::OptionCheck& c);

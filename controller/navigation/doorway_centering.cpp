@@ -25,7 +25,10 @@ bool DoorwayCentering::vote(const DriveContext& ctx, const CandidateSet& cs, Vot
     if (y > 0) left = std::min(left, y);
     else right = std::min(right, -y);
   }
-  if (left + right >= opt_.narrow_m) return false;
+  // A gap the body does not fit through is not a doorway but something in the way -- a
+  // person straight ahead has points either side of the heading -- and aiming at its middle
+  // would aim at them: that is for avoid-obstacles and the caution near people.
+  if (left + right >= opt_.narrow_m || left + right < 2.0 * ctx.radius_m) return false;
   // Pure pursuit to the middle of the gap aim_m ahead.
   const double offset = 0.5 * (left - right);
   const double want = 2.0 * offset / (opt_.aim_m * opt_.aim_m);

@@ -1,6 +1,7 @@
 // Keep to a doorway's centre line: where obstacles close in on both sides ahead (a gap
 // narrower than narrow_m, down to the 1 m doorways worlds may have), arcs are voted by how
-// close they come to the arc that aims at the gap's middle. Silent elsewhere.
+// close they come to the arc that aims at the gap's middle. Silent elsewhere, and where the
+// gap is narrower than the body: that is an obstacle ahead, not a doorway.
 #pragma once
 
 #include "controller/base/option_check.hpp"

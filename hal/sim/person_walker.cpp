@@ -50,9 +50,9 @@ PersonWalker::Progress PersonWalker::propose(double dt) const {
   return p;
 }
 
-void PersonWalker::wait(double dt) {
+bool PersonWalker::wait(double dt) {
   waited_s_ += dt;
-  if (waited_s_ < patience_ || path_.size() < 2) return;
+  if (waited_s_ < patience_ || path_.size() < 2) return false;
   waited_s_ = 0.0;
   // Walk the current edge the other way, from where the person stands.
   Progress& p = progress_;
@@ -61,6 +61,7 @@ void PersonWalker::wait(double dt) {
   p.along_m = std::max(0.0, edge - p.along_m);
   p.direction = -p.direction;
   p.pause_left_s = 0.0;
+  return true;
 }
 
 Vec2 PersonWalker::position_of(const Progress& p) const {

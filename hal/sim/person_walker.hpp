@@ -35,8 +35,9 @@ class PersonWalker {
     waited_s_ = 0.0;
   }
   // The person could not take the proposed step (the robot is in the way) for dt seconds;
-  // once that has lasted the person's patience, they turn round and walk the path back.
-  void wait(double dt);
+  // once that has lasted the person's patience, they turn round and walk the path back (and
+  // true is returned).
+  bool wait(double dt);
   Vec2 position() const { return position_of(progress_); }
   Vec2 position_of(const Progress& p) const;
   double radius_m() const { return radius_; }

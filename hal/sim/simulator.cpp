@@ -148,7 +148,8 @@ void Simulator::step_people(double dt) {
     // Someone about to walk into the robot stops and waits for it to move; kept waiting past
     // their patience, they turn round.
     if (after < robot_.base.radius_m + w.radius_m() + kPersonClearance && after < before) {
-      w.wait(dt);
+      if (w.wait(dt)) ++stats_.people_turned_back;
+      stats_.people_kept_waiting_s += dt;
       continue;
     }
     w.commit(next);

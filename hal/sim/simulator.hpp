@@ -64,6 +64,10 @@ struct SimStats {
   std::uint64_t bumper_contacts = 0;   // periods that ended with a bumper pressed
   std::uint64_t collisions = 0;        // contacts begun (a period in contact after one without)
   std::uint64_t frames_lost = 0;       // periods run without a frame (frame-missing faults)
+  // Person-seconds people stood still because the robot was in their way (each person waiting
+  // counts), and the times one gave up and turned round: how much the robot obstructs people.
+  double people_kept_waiting_s = 0.0;
+  std::uint64_t people_turned_back = 0;
 };
 
 // Which kinds of sensor the simulator computes each period.

@@ -26,6 +26,19 @@ int ExperimentResult::succeeded() const {
   for (const TaskRecord& t : tasks) n += t.succeeded ? 1 : 0;
   return n;
 }
+
+double ExperimentResult::people_waited_s() const {
+  double s = 0.0;
+  for (const TaskRecord& t : tasks) s += t.people_waited_s;
+  return s;
+}
+
+int ExperimentResult::people_turned_back() const {
+  int n = 0;
+  for (const TaskRecord& t : tasks) n += t.people_turned_back;
+  return n;
+}
+
 int ExperimentResult::collisions() const {
   int n = 0;
   for (const TaskRecord& t : tasks) n += t.collisions;
@@ -312,6 +325,8 @@ void run_task(Run& r, TaskRecord& t, ContactWatch& contacts) {
   const FreeSpace free(w, r.sim.config().base.radius_m, 0.05);
   t.shortest_m = free.shortest_m(start.translation(), to->pose.translation());
   const double dist0 = r.sim.stats().distance_m;
+  const double waited0 = r.sim.stats().people_kept_waiting_s;
+  const std::uint64_t turned0 = r.sim.stats().people_turned_back;
   const std::uint64_t t0 = r.sim.now_us();
   TaskWatch watch{t, r};
   if (!r.ctl.submit(core::command::navigate_to(t.to, static_cast<std::uint32_t>(t.index + 1))))
@@ -344,6 +359,8 @@ void run_task(Run& r, TaskRecord& t, ContactWatch& contacts) {
   }
   t.collisions = contacts.contacts() - contacts0;
   t.path_m = r.sim.stats().distance_m - dist0;
+  t.people_waited_s = r.sim.stats().people_kept_waiting_s - waited0;
+  t.people_turned_back = static_cast<int>(r.sim.stats().people_turned_back - turned0);
   t.sim_s = static_cast<double>(r.sim.now_us() - t0) * 1e-6;
   t.path_ratio = t.shortest_m > 0 ? t.path_m / t.shortest_m : -1.0;
   const double offset_m = (r.sim.truth().pose.translation() - to->pose.translation()).norm();
@@ -417,6 +434,7 @@ ExperimentResult run_experiment(const ExperimentOptions& o, const ExperimentSink
   }
   r.sim.set_people_enabled(o.people);
   if (!o.layout.empty()) r.sim.apply_layout(o.layout);
+  if (!o.faults.empty()) r.sim.inject_faults(o.faults);
   if (!o.block.empty()) {
     find_blocked(r);
     r.sim.set_door(o.block, true);

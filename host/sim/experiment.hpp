@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "controller/core/messages.hpp"
+#include "hal/sim/fault.hpp"
 #include "host/tick_observer.hpp"
 
 namespace magellan::host::sim {
@@ -28,6 +29,7 @@ struct ExperimentOptions {
   double kidnap_at_s = -1.0;    // into each task, the robot is carried to another room
   int repeat = 1;               // the task list this many times
   bool people = true;
+  std::vector<hal::sim::Fault> faults;  // armed after teaching, for the tasks (docs/faults.md)
   std::uint64_t seed = 1;
   double task_timeout_s = 1200.0;
   // One trip instead of the world's tasks (magellan navigate): from (empty: the world's
@@ -59,6 +61,10 @@ struct TaskRecord {
   double path_m = 0.0, shortest_m = -1.0, path_ratio = -1.0;
   double sim_s = 0.0;
   int collisions = 0;
+  // People kept standing by the robot in their way (simulator truth): person-seconds, and
+  // how many gave up and turned round.
+  double people_waited_s = 0.0;
+  int people_turned_back = 0;
   bool used_blocked = false;         // a blocked link was attempted in this task
   int blocked_failures = 0;          // failed attempts on blocked links in this task
   double kidnapped_at_s = -1.0;      // task time of the kidnap (-1: none)
@@ -85,6 +91,8 @@ struct ExperimentResult {
   double wall_s = 0.0;               // the tasks, not teaching
   int succeeded() const;
   int collisions() const;
+  double people_waited_s() const;
+  int people_turned_back() const;
 };
 
 // Every event of the run with its task index, for a host that prints them.

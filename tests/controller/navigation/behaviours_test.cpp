@@ -144,6 +144,22 @@ TEST_CASE("doorway centring aims at the middle of a narrow gap", "[unit]") {
   CHECK_FALSE(centre.vote(open.ctx, open.cs, &v));
 }
 
+TEST_CASE("doorway centring is silent before something the body does not fit past", "[unit]") {
+  // A person straight ahead in a corridor has points either side of the heading: a "gap" of
+  // their own width between them. Aiming at its middle would aim at them.
+  Scene s;
+  for (double a = -1.2; a <= 1.2 + 1e-9; a += 0.2)
+    s.mem.add_point({{0.8 - 0.25 * std::cos(a), 0.25 * std::sin(a)}, 0, PointSource::kLaser});
+  DoorwayCentering centre{CenteringOptions{}};
+  Votes v{};
+  CHECK_FALSE(centre.vote(s.ctx, s.cs, &v));
+  // A 1.2 m doorway the body fits through is one.
+  Scene d;
+  d.wall_y(0.6, 0.3, 1.0);
+  d.wall_y(-0.6, 0.3, 1.0);
+  REQUIRE(centre.vote(d.ctx, d.cs, &v));
+}
+
 TEST_CASE("the arbiter takes the weighted best candidate no behaviour vetoed, slower near obstacles", "[unit]") {
   Scene s;
   Votes a{}, b{};

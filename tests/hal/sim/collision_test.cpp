@@ -151,6 +151,9 @@ TEST_CASE("a person kept waiting by the robot turns round after their patience",
     CHECK(waited <= 35);
     CHECK(sim.people()[0].position.x > 2.0);
     CHECK(gap() > 1.5);
+    // The simulator's truth counts it: about the patience kept waiting, one turn back.
+    CHECK(sim.stats().people_kept_waiting_s == Approx(q.patience_s).margin(0.2));
+    CHECK(sim.stats().people_turned_back == 1);
   }
 }
 

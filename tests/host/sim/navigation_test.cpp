@@ -215,24 +215,28 @@ TEST_CASE("a trip that starts at its goal approaches the centre and confirms it"
   CHECK(t.arrival_offset_in < 12.0);
 }
 
-// Odometry halted the robot at the goal 0.88 m from its centre, and the arrival's answer said
-// so: the trip used to end "arrived" there (a false arrival, Stanford seed 9's third task);
-// an answer beyond the goal's search window now sends the robot to the centre first.
+// Odometry halts the robot at the goal off its centre, and the arrival's answer says so: the
+// trip used to end "arrived" there (Stanford seed 9's third task "arrived" 0.88 m from
+// lab_east, a false arrival); an answer beyond the goal's search window now sends the robot
+// to the centre first. The wheels slip 20 % all the way (the encoders count more than the
+// robot travels), so the halt comes short of the goal by construction.
 TEST_CASE("an arrival at the goal that its answer puts off the centre approaches the centre", "[integration]") {
   ExperimentOptions o;
-  o.world = "stanford";
-  o.layout = "rearranged";
-  o.task_limit = 3;
-  o.seed = 9;
+  o.world = "ncarai";
+  o.people = false;
+  o.trip_from = "library_south";
+  o.trip_to = "office_west";
+  hal::sim::Fault slip;
+  slip.kind = hal::sim::FaultKind::kEncoderSlip;
+  slip.every_s = 1.0, slip.burst_s = 1.0, slip.slip = 0.2;
+  o.faults = {slip};
   int approaches = 0;
-  const ExperimentResult r = host::sim::run_experiment(o, [&](int task, const Event& e, const std::string&) {
+  const ExperimentResult r = host::sim::run_experiment(o, [&](int, const Event& e, const std::string&) {
     const auto* p = e.get<controller::core::PhaseChanged>();
-    if (task == 2 && p && p->phase == controller::core::NavPhase::kApproaching) ++approaches;
+    if (p && p->phase == controller::core::NavPhase::kApproaching) ++approaches;
   });
-  REQUIRE(r.tasks.size() == 3);
+  REQUIRE(r.tasks.size() == 1);
   const auto& t = r.tasks.back();
-  CHECK(t.from == "lab_north");
-  CHECK(t.to == "lab_east");
   CHECK(approaches >= 1);
   CHECK(t.outcome != host::sim::kFalseArrival);
   CHECK(t.succeeded);
