@@ -24,6 +24,8 @@ class Escape {
   // Watches progress; true (and votes) while escaping.
   bool vote(const DriveContext& ctx, const CandidateSet& cs, Votes* votes);
   void reset();
+  // Waiting for someone ahead is not being stuck: the no-progress clock starts again.
+  void hold(std::uint64_t now_us) { if (now_us >= until_us_) anchor_us_ = 0; }
   int escapes() const { return escapes_; }
   std::uint64_t state_hash() const;
 

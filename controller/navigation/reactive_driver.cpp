@@ -44,6 +44,7 @@ DriveReport ReactiveDriver::drive(DriveContext ctx) {
   move_.vote(ctx, candidates_, &move_votes_);
   r.centering = centering_.vote(ctx, candidates_, &centering_votes_);
   r.people = people_.vote(ctx, candidates_, &people_votes_);
+  if (r.people) escape_.hold(ctx.now_us);
   r.escaping = escape_.vote(ctx, candidates_, &escape_votes_);
   const ArbiterOptions& w = arbiter_.options();
   const BehaviourVotes b[] = {

@@ -6,6 +6,7 @@
 #include "controller/navigation/arbiter.hpp"
 #include "controller/navigation/avoid_obstacles.hpp"
 #include "controller/navigation/doorway_centering.hpp"
+#include "controller/navigation/escape.hpp"
 #include "controller/navigation/move_to_place.hpp"
 #include "hal/io/robot_config_file.hpp"
 
@@ -158,6 +159,29 @@ TEST_CASE("doorway centring is silent before something the body does not fit pas
   d.wall_y(0.6, 0.3, 1.0);
   d.wall_y(-0.6, 0.3, 1.0);
   REQUIRE(centre.vote(d.ctx, d.cs, &v));
+}
+
+TEST_CASE("escape backs away after standing still too long, but not while it waits for someone ahead", "[unit]") {
+  Scene s;
+  Votes v{};
+  Escape stuck{EscapeOptions{}};
+  Escape waiting{EscapeOptions{}};
+  bool stuck_escaped = false, waiting_escaped = false;
+  // Standing still for 10 s, in 0.1 s ticks; one of them is told every tick that someone is
+  // ahead (the caution near people is voting).
+  for (int k = 0; k <= 100; ++k) {
+    s.ctx.now_us = 1000000 + static_cast<std::uint64_t>(k) * 100000;
+    stuck_escaped = stuck.vote(s.ctx, s.cs, &v) || stuck_escaped;
+    waiting.hold(s.ctx.now_us);
+    waiting_escaped = waiting.vote(s.ctx, s.cs, &v) || waiting_escaped;
+  }
+  CHECK(stuck_escaped);
+  CHECK_FALSE(waiting_escaped);
+  // A bumper pressed ahead still makes it escape at once.
+  s.ctx.bumpers = 1u;
+  s.ctx.bumper_segments = 8;
+  waiting.hold(s.ctx.now_us);
+  CHECK(waiting.vote(s.ctx, s.cs, &v));
 }
 
 TEST_CASE("the arbiter takes the weighted best candidate no behaviour vetoed, slower near obstacles", "[unit]") {
