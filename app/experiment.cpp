@@ -148,7 +148,7 @@ void write_json(const ExperimentArgs& a, const ExperimentResult& r) {
                 {"arrival_err_in_median", median_of(r, &TaskRecord::arrival_err_in)},
                 {"path_ratio_median", median_of(r, &TaskRecord::path_ratio)}, {"per_task", per_task},
                 {"link_changes", changes}};
-  if (!a.o.faults.empty()) j.insert("faults", faults_json(a.o.faults));
+  if (!r.faults.empty()) j.insert("faults", faults_json(r.faults));
   if (!a.o.block.empty()) {
     toml::array links;
     for (const std::string& l : r.blocked_links) links.push_back(l);
@@ -182,7 +182,7 @@ void run(ExperimentArgs& a) {
   a.o.people = a.people != "off";
   a.o.task_limit = a.tasks == "all" ? 0 : std::stoi(a.tasks);
   if (a.o.task_limit < 0 || a.o.repeat < 1) throw std::runtime_error("--tasks and --repeat must be positive");
-  a.o.faults = faults_of(hal::sim::load_world(a.o.world), a.faults);
+  a.o.faults = parse_faults(a.faults);
   a.o.observe = recorder(a.record, "experiment", a.o.world, a.o.seed, a.o.db);
   std::ostringstream events;
   const ExperimentResult r = host::sim::run_experiment(
@@ -201,7 +201,7 @@ void run(ExperimentArgs& a) {
             << ", people " << a.people << ", seed " << a.o.seed
             << (a.o.block.empty() ? "" : ", door " + a.o.block + " closed after teaching")
             << (a.o.reopen_after >= 0 ? " (opened after task " + std::to_string(a.o.reopen_after) + ")" : "")
-            << (a.o.faults.empty() ? "" : ", faults after teaching: " + fault_list(a.o.faults)) << "\n\n";
+            << (r.faults.empty() ? "" : ", faults after teaching: " + fault_list(r.faults)) << "\n\n";
   print_tasks(r);
   print_summary(a, r);
   if (r.run_id != 0) std::cout << "link changes recorded in " << a.o.db << " (run " << r.run_id << ")\n";

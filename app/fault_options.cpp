@@ -23,9 +23,15 @@ void add_fault_option(CLI::App* cmd, std::vector<std::string>* specs) {
           "FAULT"));
 }
 
+std::vector<hal::sim::Fault> parse_faults(const std::vector<std::string>& specs) {
+  std::vector<hal::sim::Fault> faults;
+  for (const std::string& s : specs) faults.push_back(hal::sim::parse_fault_spec(s));
+  return faults;
+}
+
 std::vector<hal::sim::Fault> faults_of(const hal::sim::World& world, const std::vector<std::string>& specs) {
   std::vector<hal::sim::Fault> faults = world.faults;
-  for (const std::string& s : specs) faults.push_back(hal::sim::parse_fault_spec(s));
+  for (hal::sim::Fault& f : parse_faults(specs)) faults.push_back(f);
   return faults;
 }
 

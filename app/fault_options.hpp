@@ -15,6 +15,8 @@ namespace magellan::app {
 
 // Adds --fault to cmd, each spec checked as it is parsed.
 void add_fault_option(CLI::App* cmd, std::vector<std::string>* specs);
+// The specs' faults, in order.
+std::vector<hal::sim::Fault> parse_faults(const std::vector<std::string>& specs);
 // The world's faults followed by the specs'.
 std::vector<hal::sim::Fault> faults_of(const hal::sim::World& world, const std::vector<std::string>& specs);
 // "sonar-stuck:sensor=3,range=1,start=0; ..." or "none".

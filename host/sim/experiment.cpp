@@ -21,29 +21,24 @@ namespace core = controller::core;
 using core::Event;
 using core::EventType;
 
+namespace {
+template <class T>
+T total(const std::vector<TaskRecord>& tasks, T TaskRecord::*field) {
+  T sum{};
+  for (const TaskRecord& t : tasks) sum += t.*field;
+  return sum;
+}
+}  // namespace
+
 int ExperimentResult::succeeded() const {
   int n = 0;
   for (const TaskRecord& t : tasks) n += t.succeeded ? 1 : 0;
   return n;
 }
 
-double ExperimentResult::people_waited_s() const {
-  double s = 0.0;
-  for (const TaskRecord& t : tasks) s += t.people_waited_s;
-  return s;
-}
-
-int ExperimentResult::people_turned_back() const {
-  int n = 0;
-  for (const TaskRecord& t : tasks) n += t.people_turned_back;
-  return n;
-}
-
-int ExperimentResult::collisions() const {
-  int n = 0;
-  for (const TaskRecord& t : tasks) n += t.collisions;
-  return n;
-}
+int ExperimentResult::collisions() const { return total(tasks, &TaskRecord::collisions); }
+double ExperimentResult::people_waited_s() const { return total(tasks, &TaskRecord::people_waited_s); }
+int ExperimentResult::people_turned_back() const { return total(tasks, &TaskRecord::people_turned_back); }
 
 namespace {
 
@@ -434,7 +429,9 @@ ExperimentResult run_experiment(const ExperimentOptions& o, const ExperimentSink
   }
   r.sim.set_people_enabled(o.people);
   if (!o.layout.empty()) r.sim.apply_layout(o.layout);
-  if (!o.faults.empty()) r.sim.inject_faults(o.faults);
+  r.res.faults = world.faults;
+  r.res.faults.insert(r.res.faults.end(), o.faults.begin(), o.faults.end());
+  if (!r.res.faults.empty()) r.sim.inject_faults(r.res.faults);
   if (!o.block.empty()) {
     find_blocked(r);
     r.sim.set_door(o.block, true);

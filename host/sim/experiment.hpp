@@ -29,7 +29,8 @@ struct ExperimentOptions {
   double kidnap_at_s = -1.0;    // into each task, the robot is carried to another room
   int repeat = 1;               // the task list this many times
   bool people = true;
-  std::vector<hal::sim::Fault> faults;  // armed after teaching, for the tasks (docs/faults.md)
+  std::vector<hal::sim::Fault> faults;  // armed after teaching, after the world's [[fault]] tables
+                                        // (docs/faults.md)
   std::uint64_t seed = 1;
   double task_timeout_s = 1200.0;
   // One trip instead of the world's tasks (magellan navigate): from (empty: the world's
@@ -89,6 +90,7 @@ struct ExperimentResult {
   int attempts_before_reroute = -1;  // failures on blocked links before the first task that
                                      // needed the door and went round without trying it
   double wall_s = 0.0;               // the tasks, not teaching
+  std::vector<hal::sim::Fault> faults;  // armed for the tasks: the world's, then the options'
   int succeeded() const;
   int collisions() const;
   double people_waited_s() const;
